@@ -85,10 +85,10 @@ std::vector<EstimatorSpec> load_estimator_file(const std::string& path) {
   return decode_estimators(*seq, path, "estimators");
 }
 
-std::unique_ptr<Estimator> build_estimator(const EstimatorSpec& spec, const SensorErrorBudget& budget) {
+std::unique_ptr<Estimator> build_estimator(const EstimatorSpec& spec, const EstimatorContext& context) {
   const EstimatorType* type = find_estimator_type(spec.type);
   if (!type) throw std::invalid_argument("unknown estimator type '" + spec.type + "'");
-  return type->build(spec.params, budget);
+  return type->build(spec.params, context);
 }
 
 }  // namespace fdi

@@ -31,6 +31,7 @@ using test::allocation_count;
 
 struct Recording {
   SensorErrorBudget budget;
+  AircraftParams aircraft;
   std::vector<MeasurementFrame> frames;
 };
 
@@ -43,6 +44,7 @@ const Recording& recording() {
     const PreparedFlight flight = prepare_flight(spec);
     const SensorGeometry geometry = sensor_geometry(spec.aircraft);
     r.budget = error_budget(SensorSuiteSpec{}, geometry, spec.rate_hz);
+    r.aircraft = spec.aircraft;
     SensorSuite suite(SensorSuiteSpec{}, geometry, spec.rate_hz, 5,
                       load_fault_file(test::source_path("scenarios/faults/seed-000-case-3.yaml")));
     simulate(flight.setup, [&](const TruthSample& s) {
@@ -78,7 +80,7 @@ TEST(Allocations, EveryEstimatorStepsWithoutAllocating) {
   const auto specs = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
   std::set<std::string> covered;
   for (const EstimatorSpec& spec : specs) {
-    const auto est = build_estimator(spec, rec.budget);
+    const auto est = build_estimator(spec, {rec.budget, rec.aircraft});
     est->reset(rec.frames[0]);
     std::uint64_t flags = 0;
     const std::uint64_t before = allocation_count();
@@ -120,7 +122,7 @@ TEST(Allocations, MonitorAndMovingMeanDoNotAllocate) {
 TEST(Allocations, EstimateCsvRowsDoNotAllocate) {
   const Recording& rec = recording();
   const auto specs = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
-  const auto voter = build_estimator(specs.back(), rec.budget);
+  const auto voter = build_estimator(specs.back(), {rec.budget, rec.aircraft});
   std::ofstream null("/dev/null");
   EstimateCsvWriter writer(null, {"voter"});
   voter->reset(rec.frames[0]);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fdi/campaign/aircraft_file.hpp"
 #include "fdi/campaign/config_error.hpp"
 #include "fdi/campaign/estimator_file.hpp"
 #include "fdi/estimators/ekf_chi2.hpp"
@@ -206,10 +207,11 @@ TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
   }
   // Every type of the registry is in the file, and each builds on the default sensor suite.
   const SensorErrorBudget budget = error_budget(SensorSuiteSpec{}, SensorGeometry{}, 100.0);
+  const AircraftParams aircraft = load_aircraft_file(test::source_path("scenarios/aircraft/b747.yaml"));
   std::set<std::string> types;
   for (const auto& s : specs) {
     types.insert(s.type);
-    const auto e = build_estimator(s, budget);
+    const auto e = build_estimator(s, {budget, aircraft});
     ASSERT_NE(e, nullptr);
     EXPECT_EQ(e->type(), s.type);
   }

@@ -112,7 +112,7 @@ Command add_estimate_command(CLI::App& app) {
     std::vector<std::string> names;
     try {
       for (const EstimatorSpec& s : specs) {
-        estimators.push_back(build_estimator(s, budget));
+        estimators.push_back(build_estimator(s, {budget, spec.aircraft}));
         names.push_back(s.name);
       }
     } catch (const std::invalid_argument& e) {

@@ -23,8 +23,8 @@ std::any decode(MapDecoder& d) {
   return p;
 }
 
-std::unique_ptr<Estimator> build(const std::any& p, const SensorErrorBudget& budget) {
-  return std::make_unique<EkfChi2>(std::any_cast<const EkfChi2Params&>(p), budget);
+std::unique_ptr<Estimator> build(const std::any& p, const EstimatorContext& context) {
+  return std::make_unique<EkfChi2>(std::any_cast<const EkfChi2Params&>(p), context.budget);
 }
 
 }  // namespace

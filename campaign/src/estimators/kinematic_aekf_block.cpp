@@ -35,8 +35,8 @@ std::any decode(MapDecoder& d) {
   return p;
 }
 
-std::unique_ptr<Estimator> build(const std::any& p, const SensorErrorBudget& budget) {
-  return std::make_unique<KinematicAekf>(std::any_cast<const KinematicAekfParams&>(p), budget);
+std::unique_ptr<Estimator> build(const std::any& p, const EstimatorContext& context) {
+  return std::make_unique<KinematicAekf>(std::any_cast<const KinematicAekfParams&>(p), context.budget);
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ std::any decode(MapDecoder& d) {
   return p;
 }
 
-std::unique_ptr<Estimator> build(const std::any& p, const SensorErrorBudget& budget) {
-  return std::make_unique<TriplexVoter>(std::any_cast<const TriplexVoterParams&>(p), budget);
+std::unique_ptr<Estimator> build(const std::any& p, const EstimatorContext& context) {
+  return std::make_unique<TriplexVoter>(std::any_cast<const TriplexVoterParams&>(p), context.budget);
 }
 
 }  // namespace

@@ -143,7 +143,7 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
         lane.suite = std::make_unique<SensorSuite>(c.sensors, geometry, rate, stream_seed(s, "sensors"), fc);
         const FaultTruth truth = fault_truth(fc);
         for (const auto& spec : c.estimators) {
-          lane.estimators.push_back(build_estimator(spec, budget));
+          lane.estimators.push_back(build_estimator(spec, {budget, nominal.flight.aircraft}));
           RunScorerParams p;
           p.confirm_samples = lane.estimators.back()->confirm_samples();
           lane.scorers.emplace_back(truth, p);

@@ -12,6 +12,7 @@
 
 #include "fdi/campaign/yaml_decoder.hpp"
 #include "fdi/estimators/estimator.hpp"
+#include "fdi/models/aircraft.hpp"
 #include "fdi/models/sensors/sensor_error_budget.hpp"
 
 namespace fdi {
@@ -22,6 +23,14 @@ struct EstimatorSpec {
   std::any params;   // the type's params struct (TriplexVoterParams, KinematicAekfParams, ...)
 };
 
+// What an estimator may know of a run besides its frames: the sensor specification, and the
+// nominal aircraft (the aircraft file's parameters, never the run's dispersed ones: a model-based
+// estimator must absorb the dispersion, as it would absorb the real aircraft's).
+struct EstimatorContext {
+  const SensorErrorBudget& budget;
+  const AircraftParams& aircraft;
+};
+
 // One entry of the registry: a type's YAML block to its params, its params to an estimator.
 struct EstimatorType {
   std::string_view name;
@@ -29,8 +38,8 @@ struct EstimatorType {
   // Reads the type's own keys (the caller reads `type` and `name` and calls finish()); throws
   // ConfigError for a bad value or params that fail their is_valid().
   std::any (*decode)(MapDecoder& block);
-  // The estimator for one run; `budget` is the sensor specification it may know.
-  std::unique_ptr<Estimator> (*build)(const std::any& params, const SensorErrorBudget& budget);
+  // The estimator for one run.
+  std::unique_ptr<Estimator> (*build)(const std::any& params, const EstimatorContext& context);
 };
 
 // The registry, in the order of its table.
@@ -47,6 +56,6 @@ std::vector<EstimatorSpec> decode_estimators(const YAML::Node& seq, const std::s
                                              const std::string& path);
 
 // A new estimator for one run, from its spec.
-std::unique_ptr<Estimator> build_estimator(const EstimatorSpec& spec, const SensorErrorBudget& budget);
+std::unique_ptr<Estimator> build_estimator(const EstimatorSpec& spec, const EstimatorContext& context);
 
 }  // namespace fdi
