@@ -26,11 +26,19 @@ build: configure
 
 # The default job: the seed-000 reproduction campaign (scenarios/campaigns/seed-000-table2.yaml).
 # Run again, it resumes the stored campaign (a finished one is reprinted); FORCE=1 starts afresh.
+# Then the figures (scripts/example-figures.sh): one example run per fault case, the DTP
+# distribution and the tuning curves of EXAMPLE_ESTIMATOR, in $(OUT)/NAME-figures/; those newer
+# than the database are kept. EXAMPLE_THRESHOLD is that estimator's T in its estimators file
+# (scenarios/estimators/default.yaml: aekf, threshold 10), drawn with its scores.
 CAMPAIGN ?= scenarios/campaigns/seed-000-table2.yaml
 FORCE ?= 0
+EXAMPLE_ESTIMATOR ?= aekf
+EXAMPLE_THRESHOLD ?= 10
+RUN_DB = $(OUT)/$(basename $(notdir $(CAMPAIGN))).db
 run: build
 	@mkdir -p $(OUT)
-	$(FDIBENCH) run $(CAMPAIGN) --db $(OUT)/$(basename $(notdir $(CAMPAIGN))).db $(if $(filter 1,$(FORCE)),--force,--resume)
+	$(FDIBENCH) run $(CAMPAIGN) --db $(RUN_DB) $(if $(filter 1,$(FORCE)),--force,--resume)
+	@bash scripts/example-figures.sh $(FDIBENCH) $(RUN_DB) $(basename $(RUN_DB))-figures $(EXAMPLE_ESTIMATOR) $(EXAMPLE_THRESHOLD)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

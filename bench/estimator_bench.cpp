@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fdi/estimators/airdata_aekf.hpp"
 #include "fdi/estimators/ekf_chi2.hpp"
 #include "fdi/estimators/kinematic_aekf.hpp"
 #include "recorded_frames.hpp"
@@ -64,6 +65,27 @@ void BM_ekf_chi2(benchmark::State& state, bool all_fresh) {
   run(state, est, stream(all_fresh));
 }
 
+// Seed 001's air-data AEKF on the same stream (its alpha, Ps, Pt, Tt, sideslip, n_z and engine
+// samples at the suite's rates), built on the cruise's nominal aircraft (issue 8 target: <= 3 us);
+// all_fresh: every probe, sideslip vane and IRU value fresh at every frame (14 scalar updates).
+const std::vector<fdi::MeasurementFrame>& airdata_all_fresh() {
+  static const std::vector<fdi::MeasurementFrame> frames = [] {
+    std::vector<fdi::MeasurementFrame> f = fdi::bench::cruise_recording().frames;
+    for (fdi::MeasurementFrame& fr : f)
+      for (fdi::Channel c : {fdi::Channel::alpha, fdi::Channel::beta, fdi::Channel::ps, fdi::Channel::pt,
+                             fdi::Channel::tt, fdi::Channel::fx, fdi::Channel::fy, fdi::Channel::fz})
+        for (int i = 0; i < fdi::sensor_count(c); ++i) fr.flags[fdi::signal_index(c, i)] |= fdi::kFresh;
+    return f;
+  }();
+  return frames;
+}
+
+void BM_airdata_aekf(benchmark::State& state, bool all_fresh) {
+  static const fdi::AircraftParams aircraft = fdi::load_flight_file(FDI_CRUISE_FLIGHT).aircraft;
+  fdi::AirdataAekf est(fdi::AirdataAekfParams{}, budget(), aircraft);
+  run(state, est, all_fresh ? airdata_all_fresh() : stream(false));
+}
+
 benchmark::internal::Benchmark* configure(benchmark::internal::Benchmark* b) {
   return b->MeasureProcessCPUTime()->Unit(benchmark::kNanosecond)->ComputeStatistics(
       "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
@@ -80,6 +102,10 @@ const bool registered = [] {
     configure(benchmark::RegisterBenchmark(("estimator/ekf_chi2/" + s).c_str(),
                                            [=](benchmark::State& st) { BM_ekf_chi2(st, fresh); }));
   }
+  configure(benchmark::RegisterBenchmark("estimator/airdata_aekf/recorded",
+                                         [](benchmark::State& st) { BM_airdata_aekf(st, false); }));
+  configure(benchmark::RegisterBenchmark("estimator/airdata_aekf/all_fresh",
+                                         [](benchmark::State& st) { BM_airdata_aekf(st, true); }));
   return true;
 }();
 

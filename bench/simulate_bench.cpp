@@ -306,6 +306,37 @@ void BM_cruise(benchmark::State& state, CruiseCase c) {
   set_accuracy_counters(state, tr, ref);
 }
 
+// What the integrators call on the cruise flight in moderate turbulence: the B747 with the
+// autopilot (a control law that reads the truth, so every evaluation fills it) and the tabulated
+// field, at the initial state; with `truth`, as simulate() calls it once per output sample.
+void BM_cruise_rhs(benchmark::State& state, bool truth) {
+  const PreparedCruise p = prepare_cruise({});
+  if (!p.flight) {
+    state.SkipWithError(p.error.c_str());
+    return;
+  }
+  const fdi::SimulationSetup& s = p.flight->setup;
+  const fdi::FlightModel model = fdi::make_flight_model(*s.aircraft, s.environment, *s.commands);
+  const std::vector<double>& y = s.initial_state;
+  std::vector<double> ydot(y.size());
+  fdi::TruthSample sample;
+  fdi::TruthSample* out = truth ? &sample : nullptr;
+  double t = 1.0;
+  fdi::RhsStatus status = fdi::RhsStatus::ok;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(t);
+    status = fdi::flight_derivative(model, t, t, y, ydot, out);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(ydot.data());
+    benchmark::DoNotOptimize(sample);
+    benchmark::ClobberMemory();
+  }
+  if (status != fdi::RhsStatus::ok)
+    state.SkipWithError((std::string("rhs failed: ") + fdi::to_string(status)).c_str());
+  state.counters["evals_per_cpu_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // One evaluation of the cruise flight's turbulence field (moderate, 35 000 ft), from its tables
 // or (direct) from the sums of sinusoids, at points spread over the first 50 xi.
 void BM_turbulence_sample(benchmark::State& state, bool direct) {
@@ -394,6 +425,12 @@ void register_all() {
                 "rhs/rigid_body_with_truth", [](benchmark::State& s) { BM_rigid_body_rhs(s, true); }),
             benchmark::kNanosecond);
   configure(benchmark::RegisterBenchmark("rhs/flight_derivative", BM_flight_rhs),
+            benchmark::kNanosecond);
+  configure(benchmark::RegisterBenchmark(
+                "rhs/cruise_flight_derivative", [](benchmark::State& s) { BM_cruise_rhs(s, false); }),
+            benchmark::kNanosecond);
+  configure(benchmark::RegisterBenchmark(
+                "rhs/cruise_flight_derivative_with_truth", [](benchmark::State& s) { BM_cruise_rhs(s, true); }),
             benchmark::kNanosecond);
 }
 

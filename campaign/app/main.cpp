@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   const Command validate = add_validate_command(app);
   const Command report = add_report_command(app);
   const Command replay = add_replay_command(app);
+  const Command tune = add_tune_command(app);
+  const Command plot = add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,6 +52,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("validate")) return validate();
     if (app.got_subcommand("report")) return report();
     if (app.got_subcommand("replay")) return replay();
+    if (app.got_subcommand("tune")) return tune();
+    if (app.got_subcommand("plot")) return plot();
   } catch (const fdi::StoreError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitFailure;

@@ -20,25 +20,40 @@ std::string existing_file(MapDecoder& d, const std::string& key, const std::stri
   return p;
 }
 
+// "unknown parameter 'x'" with the nearest name; without a near one the list is too long to
+// print (seventy names): point to where it is.
+std::string unknown_parameter(const std::string& name) {
+  std::string hint = did_you_mean(name, parameter_names(), "parameters");
+  if (hint.rfind("; did you mean", 0) != 0)
+    hint = "; the dispersible parameters are listed by `fdibench run --help` and docs/campaign-format.md";
+  return "unknown parameter '" + name + "'" + hint;
+}
+
 // Every key of `d` is a dispersible parameter: its registry entry, or an error with the nearest
 // valid name.
-std::vector<std::pair<std::string, const DispersibleParameter*>> parameter_keys(const MapDecoder& d) {
+// Each is recorded in `sites` (the first place it is named).
+std::vector<std::pair<std::string, const DispersibleParameter*>> parameter_keys(const MapDecoder& d,
+                                                                               std::vector<ParameterSite>& sites) {
   std::vector<std::pair<std::string, const DispersibleParameter*>> out;
   for (auto it = d.node().begin(); it != d.node().end(); ++it) {
     const std::string name = it->first.Scalar();
     const DispersibleParameter* p = find_parameter(name);
     if (!p)
       fail_at_node(it->first, d.file(), d.child_path(name),
-                   "unknown parameter '" + name + "'" + did_you_mean(name, parameter_names(), "parameters"));
+                   unknown_parameter(name));
     out.emplace_back(name, p);
+    if (std::none_of(sites.begin(), sites.end(), [&](const ParameterSite& s) { return s.name == name; })) {
+      const YAML::Mark m = it->first.Mark();
+      sites.push_back({name, d.child_path(name), m.line + 1, m.column + 1});
+    }
   }
   if (out.empty()) d.fail("expected at least one parameter (see `fdibench run --help` for their names)");
   return out;
 }
 
-ParameterSet decode_point(MapDecoder d) {
+ParameterSet decode_point(MapDecoder d, std::vector<ParameterSite>& sites) {
   ParameterSet point;
-  for (const auto& [name, p] : parameter_keys(d)) point.push_back({name, d.number(name, p->range)});
+  for (const auto& [name, p] : parameter_keys(d, sites)) point.push_back({name, d.number(name, p->range)});
   d.finish();
   return point;
 }
@@ -93,13 +108,13 @@ Distribution decode_distribution(MapDecoder d, const DispersibleParameter& p) {
   return dist;
 }
 
-void decode_parametric(MapDecoder d, ParametricDesign& out) {
+void decode_parametric(MapDecoder d, ParametricDesign& out, std::vector<ParameterSite>& sites) {
   if (auto seq = d.optional_sequence("points")) {
-    for (MapDecoder& m : sequence_of_maps(*seq, d.file(), d.child_path("points"))) out.points.push_back(decode_point(m));
+    for (MapDecoder& m : sequence_of_maps(*seq, d.file(), d.child_path("points"))) out.points.push_back(decode_point(m, sites));
     if (out.points.empty()) d.fail_at("points", "expected at least one point");
   }
   if (auto grid = d.optional_map("grid")) {
-    for (const auto& [name, p] : parameter_keys(*grid))
+    for (const auto& [name, p] : parameter_keys(*grid, sites))
       out.grid.emplace_back(name, number_list(grid->sequence(name), d.file(), grid->child_path(name), p->range));
     grid->finish();
   }
@@ -110,7 +125,7 @@ void decode_parametric(MapDecoder d, ParametricDesign& out) {
                    : mode == "min_max" ? ParametricDesign::Extremes::min_max
                                        : ParametricDesign::Extremes::corners;
     MapDecoder over = ext->map("over");
-    for (const auto& [name, p] : parameter_keys(over)) {
+    for (const auto& [name, p] : parameter_keys(over, sites)) {
       const YAML::Node seq = over.sequence(name);
       const auto v = number_list(seq, d.file(), over.child_path(name), p->range);
       if (v.size() != 2) fail_at_node(seq, d.file(), over.child_path(name), fmt::format("expected [low, high], found {} numbers", v.size()));
@@ -125,7 +140,7 @@ void decode_parametric(MapDecoder d, ParametricDesign& out) {
   d.finish();
 }
 
-void decode_monte_carlo(MapDecoder d, MonteCarloDesign& out) {
+void decode_monte_carlo(MapDecoder d, MonteCarloDesign& out, std::vector<ParameterSite>& sites) {
   out.runs = d.integer("runs", 1, 10'000'000);
   const std::string s = d.choice_or("sampler", {"random", "latin_hypercube", "sobol"}, "random");
   out.sampler = s == "random"            ? MonteCarloDesign::Sampler::random
@@ -133,17 +148,24 @@ void decode_monte_carlo(MapDecoder d, MonteCarloDesign& out) {
                                          : MonteCarloDesign::Sampler::sobol;
   if (!d.has("draw")) d.fail("missing key 'draw' (expected a mapping of parameter: distribution, e.g. mass_kg: {uniform: [250000, 330000]})");
   MapDecoder draw = d.map("draw");
-  for (const auto& [name, p] : parameter_keys(draw)) out.draws.emplace_back(name, decode_distribution(draw.map(name), *p));
+  for (const auto& [name, p] : parameter_keys(draw, sites)) out.draws.emplace_back(name, decode_distribution(draw.map(name), *p));
   draw.finish();
   d.finish();
 }
 
 // A parameter both set by the parametric design and drawn by the Monte Carlo one is fine (they are
 // separate run sets); one set twice within a design is not.
+// Nor are two parameters that set one quantity (altitude_ft and altitude_m): which would win?
 void refuse_repeats(const MapDecoder& d, const std::string& key, const std::vector<std::string>& names) {
   std::set<std::string> seen;
   for (const auto& n : names)
     if (!seen.insert(n).second) d.fail_at(key, "parameter '" + n + "' is set twice in one design (point, grid and extremes must not overlap)");
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const std::string& q = find_parameter(names[i])->quantity;
+      if (!q.empty() && q == find_parameter(names[j])->quantity)
+        d.fail_at(key, fmt::format("'{}' and '{}' both set the {}: give one of them", names[j], names[i], q));
+    }
 }
 
 }  // namespace
@@ -190,7 +212,7 @@ CampaignSpec load_campaign_file(const std::string& path) {
           const std::string n = (*fixed)[i].Scalar();
           if (!find_parameter(n))
             fail_at_node((*fixed)[i], path, f.child_path("fixed") + "[" + std::to_string(i) + "]",
-                         "unknown parameter '" + n + "'" + did_you_mean(n, parameter_names(), "parameters"));
+                         unknown_parameter(n));
           cf.fixed.push_back(n);
         }
       }
@@ -204,15 +226,23 @@ CampaignSpec load_campaign_file(const std::string& path) {
   c.estimators_file = existing_file(d, "estimators", "estimator file");
   if (auto disp = d.optional_map("dispersions")) {
     if (auto par = disp->optional_map("parametric")) {
-      decode_parametric(*par, c.parametric);
-      std::vector<std::string> names;
-      if (!c.parametric.points.empty())
-        for (const auto& v : c.parametric.points.front()) names.push_back(v.name);
-      for (const auto& g : c.parametric.grid) names.push_back(g.first);
-      for (const auto& e : c.parametric.extremes_over) names.push_back(e.first);
-      refuse_repeats(*disp, "parametric", names);
+      decode_parametric(*par, c.parametric, c.dispersed);
+      // Each point with the grid and the extremes makes samples: their names together.
+      const std::vector<ParameterSet> points = c.parametric.points.empty() ? std::vector<ParameterSet>{{}} : c.parametric.points;
+      for (const ParameterSet& point : points) {
+        std::vector<std::string> names;
+        for (const auto& v : point) names.push_back(v.name);
+        for (const auto& g : c.parametric.grid) names.push_back(g.first);
+        for (const auto& e : c.parametric.extremes_over) names.push_back(e.first);
+        refuse_repeats(*disp, "parametric", names);
+      }
     }
-    if (auto mc = disp->optional_map("monte_carlo")) decode_monte_carlo(*mc, c.monte_carlo);
+    if (auto mc = disp->optional_map("monte_carlo")) {
+      decode_monte_carlo(*mc, c.monte_carlo, c.dispersed);
+      std::vector<std::string> names;
+      for (const auto& dr : c.monte_carlo.draws) names.push_back(dr.first);
+      refuse_repeats(*disp, "monte_carlo", names);
+    }
     disp->finish();
   }
   {

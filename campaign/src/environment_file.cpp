@@ -19,6 +19,9 @@ DrydenSpec decode_turbulence(MapDecoder d) {
   s.span_m = d.number_or("span_m", 0.0, Range::non_negative());  // 0: the aircraft's wing span
   s.components = static_cast<int>(d.number_or("components", s.components, Range::closed(1, 4096)));
   s.omega_max = d.number_or("omega_max", s.omega_max, Range{0.0, 1e4, true, false});
+  s.max_frequency_hz = d.number_or("max_frequency_hz", s.max_frequency_hz, Range{0.0, 50.0, true, false});
+  if (d.has("omega_max") && d.has("max_frequency_hz"))
+    d.fail_at("max_frequency_hz", "give the band's edge either as max_frequency_hz or as omega_max, not both");
   d.finish();
   return s;
 }
@@ -43,6 +46,24 @@ void decode_air(MapDecoder air, Environment& env, std::optional<DrydenSpec>& tur
   }
   env.atmosphere.delta_isa_K = air.number_or("delta_isa_K", 0.0, Range::closed(-60, 60));
   env.atmosphere.baro_correction_m = air.number_or("baro_correction_m", 0.0, Range::closed(-1000, 1000));
+  if (auto table = air.optional_sequence("atmosphere_table")) {
+    // The rows hold the whole offsets: constants beside them would be added unseen.
+    for (const char* key : {"delta_isa_K", "baro_correction_m"})
+      if (air.has(key))
+        air.fail_at(key, "give the offsets either as constants or in atmosphere_table's rows, not both");
+    auto& rows = env.atmosphere_profile.table;
+    for (MapDecoder& row : sequence_of_maps(*table, air.file(), air.child_path("atmosphere_table"))) {
+      AtmosphereProfileRow r;
+      r.altitude_m = row.number("altitude_m", Range::closed(-1000, 20000));
+      if (!rows.empty() && !(r.altitude_m > rows.back().altitude_m))
+        row.fail_at("altitude_m", fmt::format("expected altitudes in increasing order, found {:g} after {:g}",
+                                              r.altitude_m, rows.back().altitude_m));
+      r.offsets.delta_isa_K = row.number("delta_isa_K", Range::closed(-60, 60));
+      r.offsets.baro_correction_m = row.number("baro_correction_m", Range::closed(-1000, 1000));
+      row.finish();
+      rows.push_back(r);
+    }
+  }
   if (auto t = air.optional_map("turbulence")) turbulence = decode_turbulence(*t);
   air.finish();
 }

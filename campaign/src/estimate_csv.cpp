@@ -15,17 +15,22 @@ struct CsvChannel {
   Channel channel;
   std::string_view column;  // as the issue spells the columns
 };
-constexpr std::array<CsvChannel, 3> kChannels = {
-    {{Channel::vtas, "V_tas"}, {Channel::alpha, "alpha"}, {Channel::beta, "beta"}}};
+constexpr std::array<CsvChannel, 8> kChannels = {
+    {{Channel::vtas, "V_tas"}, {Channel::alpha, "alpha"}, {Channel::beta, "beta"}, {Channel::cas, "cas"},
+     {Channel::mach, "mach"}, {Channel::ps, "ps"}, {Channel::pt, "pt"}, {Channel::tt, "tt"}}};
+// The first three always; all of them with air_data_channels.
+constexpr std::size_t channel_count(bool air_data_channels) { return air_data_channels ? kChannels.size() : 3; }
 
 }  // namespace
 
 std::vector<std::string> EstimateCsvWriter::columns(const std::vector<std::string>& names,
-                                                   const std::vector<std::string>& leading) {
+                                                   const std::vector<std::string>& leading,
+                                                   bool air_data_channels) {
   std::vector<std::string> c{"t"};
   c.insert(c.end(), leading.begin(), leading.end());
   for (const std::string& n : names)
-    for (const CsvChannel& ch : kChannels) {
+    for (std::size_t k = 0; k < channel_count(air_data_channels); ++k) {
+      const CsvChannel& ch = kChannels[k];
       c.push_back(fmt::format("{}.{}_hat", n, ch.column));
       for (int i = 1; i <= kAdiruCount; ++i) c.push_back(fmt::format("{}.score_{}_{}", n, ch.column, i));
       for (int i = 1; i <= kAdiruCount; ++i) c.push_back(fmt::format("{}.flag_{}_{}", n, ch.column, i));
@@ -34,9 +39,9 @@ std::vector<std::string> EstimateCsvWriter::columns(const std::vector<std::strin
 }
 
 EstimateCsvWriter::EstimateCsvWriter(std::ostream& out, std::vector<std::string> names,
-                                     std::vector<std::string> leading)
-    : out_(out), estimators_(names.size()), leading_(leading.size()) {
-  const auto cols = columns(names, leading);
+                                     std::vector<std::string> leading, bool air_data_channels)
+    : out_(out), estimators_(names.size()), leading_(leading.size()), air_data_channels_(air_data_channels) {
+  const auto cols = columns(names, leading, air_data_channels);
   for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << cols[i];
   out_ << '\n';
 }
@@ -51,7 +56,8 @@ void EstimateCsvWriter::write(double t, const std::vector<const EstimatorOutput*
   fmt::format_to(out, "{}", t);
   for (double v : leading) fmt::format_to(out, ",{}", v);
   for (const EstimatorOutput* o : outputs) {
-    for (const CsvChannel& ch : kChannels) {
+    for (std::size_t k = 0; k < channel_count(air_data_channels_); ++k) {
+      const CsvChannel& ch = kChannels[k];
       const ChannelEstimate* e = o->estimate(ch.channel);
       fmt::format_to(out, ",{}", e ? e->value : kNaN);
       const SensorStatus* s[kAdiruCount];

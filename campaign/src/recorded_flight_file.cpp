@@ -298,6 +298,9 @@ void decode_recorded_flight(MapDecoder& d, FlightSpec& f) {
     for (const std::string& k : kWindKeys)
       if (air->has(k))
         air->fail_at(k, "a recorded flight's wind is in its file (wn, we, wd, or derived from vn, ve, vd)");
+    if (air->has("atmosphere_table"))
+      air->fail_at("atmosphere_table", "a recorded flight's Ps and Ts come from constant offsets "
+                                       "(delta_isa_K, baro_correction_m)");
     decode_air(*air, f.environment, f.turbulence);
   }
   if (auto earth = d.optional_map("earth")) decode_earth(*earth, f.environment);

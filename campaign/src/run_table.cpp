@@ -1,6 +1,7 @@
 #include "fdi/campaign/run_table.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <set>
 
 #include <fmt/format.h>
@@ -11,22 +12,33 @@ namespace fdi {
 
 std::uint64_t stream_seed(const FlightSample& s, const std::string& stream) { return derive_seed(s.seed, stream); }
 
+namespace {
+constexpr const char* kNominal = "nominal";  // the one sample of a campaign without dispersions
+}
+
 RunTable build_run_table(const CampaignSpec& spec) {
   std::vector<DesignSample> design = expand_parametric(spec.parametric);
-  const std::vector<DesignSample> mc = draw_monte_carlo(spec.monte_carlo, derive_seed(spec.seed, "monte_carlo"));
-  design.insert(design.end(), mc.begin(), mc.end());
-  if (design.empty()) design.push_back({"nominal", {}});
+  {
+    std::vector<DesignSample> mc = draw_monte_carlo(spec.monte_carlo, derive_seed(spec.seed, "monte_carlo"));
+    design.insert(design.end(), std::make_move_iterator(mc.begin()), std::make_move_iterator(mc.end()));
+  }
+  if (design.empty()) design.push_back({kNominal, {}});
   RunTable t;
+  t.samples.reserve(spec.flights.size() * design.size());
   for (int f = 0; f < static_cast<int>(spec.flights.size()); ++f) {
-    for (const DesignSample& d : design) {
+    const bool last = f + 1 == static_cast<int>(spec.flights.size());
+    for (DesignSample& d : design) {
       FlightSample s;
       s.key = spec.flights[f].name + "/" + d.key;
       s.flight = f;
-      s.values = d.values;
+      s.values = last ? std::move(d.values) : d.values;
       s.seed = derive_seed(spec.seed, s.key);
       t.samples.push_back(std::move(s));
     }
   }
+  std::size_t runs = 0;
+  for (const auto& fc : spec.fault_cases) runs += fc.flights.size() * design.size();
+  t.runs.reserve(runs);
   for (int i = 0; i < static_cast<int>(t.samples.size()); ++i) {
     const std::string& flight = spec.flights[t.samples[i].flight].name;
     for (int c = 0; c < static_cast<int>(spec.fault_cases.size()); ++c) {
@@ -36,6 +48,25 @@ RunTable build_run_table(const CampaignSpec& spec) {
     }
   }
   return t;
+}
+
+std::vector<std::string> history_run_keys(const CampaignSpec& spec) {
+  std::vector<std::string> keys = spec.history_runs;
+  const std::size_t parametric = spec.parametric.size(), per_flight = spec.samples_per_flight();
+  const auto design_key = [&](std::size_t i) {
+    if (parametric + static_cast<std::size_t>(std::max(0, spec.monte_carlo.runs)) == 0) return std::string(kNominal);
+    return i < parametric ? parametric_key(i) : monte_carlo_key(i - parametric);
+  };
+  // The table runs sample by sample (flights, then the design), each with its fault cases.
+  for (const auto& fc : spec.fault_cases) {
+    int taken = 0;
+    for (const auto& flight : spec.flights) {
+      if (std::find(fc.flights.begin(), fc.flights.end(), flight.name) == fc.flights.end()) continue;
+      for (std::size_t i = 0; i < per_flight && taken < spec.histories_per_case; ++i, ++taken)
+        keys.push_back(flight.name + "/" + design_key(i) + "/" + fc.name);
+    }
+  }
+  return keys;
 }
 
 RunTable shard_of(const RunTable& table, int k, int n) {

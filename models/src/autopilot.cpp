@@ -116,6 +116,7 @@ Autopilot::Autopilot(const Aircraft& ac, const Environment& env, const TrimResul
   // The vertical path's references in time order: the trim altitude (or attitude), then each
   // climb's target.
   air_ = env.atmosphere;
+  air_profile_ = env.atmosphere_profile;
   wind_ = env.wind;
   const double hold_mps = speed_ref_ * std::sin(p_.max_path_angle_rad);
   path_.push_back({-1.0, -1.0, p_.altitude_hold ? PathKind::altitude : PathKind::attitude,
@@ -149,7 +150,7 @@ Autopilot::Autopilot(const Aircraft& ac, const Environment& env, const TrimResul
       std::string why_not;
       if (!c->speeds->is_valid(&why_not)) refuse(fmt::format("the climb at {:g} s: {}", c->start_s, why_not));
       ScheduledSpeed v;
-      if (!scheduled_tas(*c->speeds, air_, c->target_altitude_m, v))
+      if (!scheduled_tas(*c->speeds, air_, air_profile_, c->target_altitude_m, v))
         refuse(fmt::format("the climb at {:g} s: its speed schedule is outside the atmosphere model at {:g} m",
                            c->start_s, c->target_altitude_m));
       schedules_.push_back(*c->speeds);
@@ -233,7 +234,8 @@ void Autopilot::schedule_effectiveness(const Aircraft& ac, const Environment& en
       const double h = lo + (hi - lo) * i / n;
       ScheduledSpeed v;
       AirState air;
-      if (!scheduled_tas(sched, air_, h, v) || !atmosphere(h, air_, air)) continue;
+      if (!scheduled_tas(sched, air_, air_profile_, h, v) || !atmosphere(h, air_profile_.at(h, air_), air))
+        continue;
       const double mach = v.tas_mps / air.a_mps;
       if (i < n && mach - last_mach < kScheduleMachStep) continue;
       TrimRequest rq;
@@ -261,7 +263,7 @@ Autopilot::PathTarget Autopilot::segment_target(const PathSegment& seg, const Tr
   const double V = std::max(s.tas_mps, kMinSpeedMps);
   r.speed_ref = speed_ref_;
   ScheduledSpeed sched;
-  if (seg.schedule >= 0 && scheduled_tas(schedules_[static_cast<size_t>(seg.schedule)], air_, h, sched)) {
+  if (seg.schedule >= 0 && scheduled_tas(schedules_[static_cast<size_t>(seg.schedule)], air_, air_profile_, h, sched)) {
     r.speed_ref = sched.tas_mps;
     r.speed_ref_rate = sched.tas_per_m * h_dot;
   }

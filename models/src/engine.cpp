@@ -16,11 +16,17 @@ bool EngineParams::is_valid(std::string* why) const {
   return true;
 }
 
-double thrust_command(double throttle, double rho, const EngineParams& p) {
+double density_lapse(double rho, const EngineParams& p) {
+  return p.density_lapse_exponent == 0.0 ? 1.0 : std::pow(rho / kIsaRho0, p.density_lapse_exponent);
+}
+
+double thrust_command_at_lapse(double throttle, double lapse, const EngineParams& p) {
   const double t = std::clamp(throttle, p.throttle_min, p.throttle_max);
-  const double lapse =
-      p.density_lapse_exponent == 0.0 ? 1.0 : std::pow(rho / kIsaRho0, p.density_lapse_exponent);
   return t * p.thrust_per_throttle_N * lapse;
+}
+
+double thrust_command(double throttle, double rho, const EngineParams& p) {
+  return thrust_command_at_lapse(throttle, density_lapse(rho, p), p);
 }
 
 double thrust_rate(double thrust, double command, const EngineParams& p) {

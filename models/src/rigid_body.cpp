@@ -63,7 +63,7 @@ void make_state(const Aircraft& ac, const Environment& env, const Vec3& pos_ned,
   y[state::kSurf + 1] = clamp_command(cmd.surfaces.aileron, p.aileron);
   y[state::kSurf + 2] = clamp_command(cmd.surfaces.rudder, p.rudder);
   AirState air;
-  const double rho = atmosphere_unchecked(-pos_ned.z(), env.atmosphere, air) ? air.rho_kgpm3 : kIsaRho0;
+  const double rho = atmosphere_unchecked(-pos_ned.z(), env.atmosphere_at(-pos_ned.z()), air) ? air.rho_kgpm3 : kIsaRho0;
   for (int e = 0; e < ac.engine_count(); ++e)
     y[state::kThrust + e] = thrust_command(cmd.throttle[e], rho, ac.engine(e));
 }
@@ -131,7 +131,7 @@ RhsStatus flight_derivative(const FlightModel& model, double t, double segment_h
 
   const double h = -pos.z();
   AirState air;
-  if (!atmosphere_unchecked(h, env.atmosphere, air)) return RhsStatus::outside_atmosphere;
+  if (!atmosphere_unchecked(h, env.atmosphere_at(h), air)) return RhsStatus::outside_atmosphere;
 
   const Mat3 c_nb = dcm_body_to_ned(quat);
   const Mat3 c_bn = c_nb.transpose();
@@ -304,11 +304,18 @@ RhsStatus flight_derivative(const FlightModel& model, double t, double segment_h
   ydot[state::kSurf + 0] = actuator_rate(surf.elevator, cmd.surfaces.elevator, params.elevator);
   ydot[state::kSurf + 1] = actuator_rate(surf.aileron, cmd.surfaces.aileron, params.aileron);
   ydot[state::kSurf + 2] = actuator_rate(surf.rudder, cmd.surfaces.rudder, params.rudder);
+  // One pow for the engines that share a lapse exponent (the B747's four: 3 of its 8 pow calls
+  // per evaluation).
+  double lapse = 1.0, lapse_exponent = 0.0;
   for (int e = 0; e < ac.engine_count(); ++e) {
+    const EngineParams& engine = ac.engine(e);
+    if (e == 0 || engine.density_lapse_exponent != lapse_exponent) {
+      lapse = density_lapse(air.rho_kgpm3, engine);
+      lapse_exponent = engine.density_lapse_exponent;
+    }
     s.throttle[static_cast<size_t>(e)] = cmd.throttle[static_cast<size_t>(e)];
     ydot[state::kThrust + e] = thrust_rate(
-        thrust[e], thrust_command(cmd.throttle[static_cast<size_t>(e)], air.rho_kgpm3, ac.engine(e)),
-        ac.engine(e));
+        thrust[e], thrust_command_at_lapse(cmd.throttle[static_cast<size_t>(e)], lapse, engine), engine);
   }
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(ydot[i])) return RhsStatus::non_finite_state;

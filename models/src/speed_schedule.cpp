@@ -62,9 +62,14 @@ double scheduled_mach(const SpeedSchedule& s, double h, double p) {
 }
 
 bool scheduled_tas(const SpeedSchedule& s, const AtmosphereOffsets& air, double h, ScheduledSpeed& out) {
+  return scheduled_tas(s, air, AtmosphereProfile{}, h, out);
+}
+
+bool scheduled_tas(const SpeedSchedule& s, const AtmosphereOffsets& air, const AtmosphereProfile& profile,
+                   double h, ScheduledSpeed& out) {
   auto tas_at = [&](double z, double& v) {
     AirState a;
-    if (!atmosphere_unchecked(z, air, a)) return false;
+    if (!atmosphere_unchecked(z, profile.at(z, air), a)) return false;
     v = a.a_mps * scheduled_mach(s, z, a.p_Pa);  // seed 001 eq. (7)
     return true;
   };

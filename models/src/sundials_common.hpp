@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fdi/models/ode_solver.hpp"
+#include "sundials_vector_ops.hpp"
 
 namespace fdi::sundials {
 
@@ -21,6 +22,9 @@ class SolverVectors {
     y_ = N_VNew_Serial(n, ctx_);
     atol_ = N_VNew_Serial(n, ctx_);
     if (y_ == nullptr || atol_ == nullptr) throw std::runtime_error("N_VNew_Serial failed");
+    // The solver clones its vectors from these, ops included (sundials_vector_ops.hpp).
+    use_compiled_serial_ops(y_);
+    use_compiled_serial_ops(atol_);
     for (int i = 0; i < n; ++i)
       NV_Ith_S(atol_, i) = o.rtol * o.atol_scale * std::max(typical[static_cast<size_t>(i)], 1e-12);
   }

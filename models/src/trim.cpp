@@ -102,7 +102,7 @@ TrimResult trim(const Aircraft& aircraft, const Environment& env, const TrimRequ
                          rq.tas_mps.value_or(0.0), rq.mach.value_or(0.0)})
     if (!std::isfinite(v)) throw TrimError("trim request values must be finite");
   AirState air;
-  if (!atmosphere(rq.altitude_m, env.atmosphere, air))
+  if (!atmosphere(rq.altitude_m, env.atmosphere_at(rq.altitude_m), air))
     throw TrimError(fmt::format("altitude {:.0f} m is outside the atmosphere model ({:.0f} to {:.0f} m)",
                                 rq.altitude_m, kAtmosphereMinAltitude, kAtmosphereMaxAltitude));
   const double tas = rq.tas_mps ? *rq.tas_mps : *rq.mach * air.a_mps;

@@ -9,9 +9,14 @@
 #    of CR-2144's cruise data, x the 2^3 corners of three uncertainties: mass 260-320 t (light to
 #    heavy cruise weights), CG 15-33 % MAC (the 747's CG envelope), lift slope +-10 % (the order of
 #    a wind-tunnel-to-flight correction) = 152 parametric runs per case;
-#  - 100 Monte Carlo samples (Latin hypercube) of the same parameters and the flight point;
+#  - 100 Monte Carlo samples (Latin hypercube) of the same parameters and the flight point, and of
+#    the measurement errors (the paper's "uncertainties in the measurements"): every error of every
+#    sensor (noise, biases, scale factors, IRU misalignment) scaled by 0.5 to 1.5 of the sensor
+#    file's, which the estimators still assume (sensor_error_scale, docs/campaign-format.md). Not
+#    in the parametric corners: a fourth corner parameter would double the 152 runs;
 #  - the manoeuvre flights keep their own flight point (Mach 0.3, 5 000 ft: where the 747 reaches
-#    12 deg of alpha and 6 deg of sideslip) and take the mass, CG and lift-slope dispersions;
+#    12 deg of alpha and 6 deg of sideslip) and take the mass, CG, lift-slope and measurement-error
+#    dispersions;
 #  - alpha_max, the oscillation frequency and each case's maximal allowed detection time are in
 #    the fault files (scenarios/faults/seed-000-case-*.yaml), each with its reason.
 name: seed-000-table2
@@ -56,6 +61,7 @@ dispersions:
       mass_kg: {uniform: [260000, 320000]}
       xcg_pct_mac: {truncated_normal: [25, 4, 15, 33]}
       cl_alpha_scale: {truncated_normal: [1.0, 0.04, 0.9, 1.1]}
+      sensor_error_scale: {uniform: [0.5, 1.5]}
 fault_cases:
   - {file: ../faults/seed-000-case-1.yaml, name: case-1, flights: [cruise]}
   - {file: ../faults/seed-000-case-2.yaml, name: case-2, flights: [cruise]}

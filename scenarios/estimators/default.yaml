@@ -51,3 +51,28 @@ estimators:
     threshold_mps: 5     # V_TAS (about 10 kt)
     confirm_s: 0.5       # the disagreement must last this long
     readmit: false
+
+  # Seed 001: the air-data AEKF (virtual air-data sensor): wind, b_CL, dISA and z_C states from
+  # IRU and GPS, the probes through eq. (5), its FDI logic, the engine's pseudo-measurements when
+  # every probe of a quantity is out. Measurement noise from the sensor file; docs/airdata-aekf.md.
+  - type: airdata_aekf
+    name: airdata
+    gravity_mps2: 9.80665
+    turbulence: moderate                 # design gusts of the wind random walk (MIL-F-8785C)
+    wind_vertical_gradient_per_s: 0.02   # mean-wind shear bound, (m/s)/m
+    wind_horizontal_gradient_per_s: 1.0e-4
+    lag_fraction: 0.5                    # k: a steady drift may lag by k sigma of one probe
+    b_cl_tau_s: 5                        # eq. (2): b_CL first-order Markov, "several seconds"
+    b_cl_sigma: 0.1                      # its RMS: the lift model's error
+    delta_isa_change_K: 30               # dISA and z_C may change this much ...
+    z_c_change_m: 600
+    atmosphere_change_s: 1800            # ... over this time (a climb)
+    lever_arm_correction: true
+    rate_derivative_samples: 8
+    vane_rate_correction: true
+    use_beta: true
+    min_airspeed_mps: 30
+    initial_sigma_wind_mps: 3
+    initial_sigma_delta_isa_K: 2
+    initial_sigma_z_c_m: 50
+    fdi: {enabled: true}                 # false: indicators only, no probe is ever excluded

@@ -4,6 +4,7 @@
 // the degraded votes run too), the detection building blocks, and a row of the estimate CSV.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <new>
@@ -122,7 +123,9 @@ TEST(Allocations, MonitorAndMovingMeanDoNotAllocate) {
 TEST(Allocations, EstimateCsvRowsDoNotAllocate) {
   const Recording& rec = recording();
   const auto specs = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
-  const auto voter = build_estimator(specs.back(), {rec.budget, rec.aircraft});
+  const auto voter_spec = std::find_if(specs.begin(), specs.end(), [](const auto& s) { return s.type == "triplex_voter"; });
+  ASSERT_NE(voter_spec, specs.end());
+  const auto voter = build_estimator(*voter_spec, {rec.budget, rec.aircraft});
   std::ofstream null("/dev/null");
   EstimateCsvWriter writer(null, {"voter"});
   voter->reset(rec.frames[0]);

@@ -13,6 +13,7 @@
 
 #include "fdi/campaign/campaign_spec.hpp"
 #include "fdi/campaign/config_error.hpp"
+#include "fdi/campaign/loaded_campaign.hpp"
 #include "fdi/campaign/run_table.hpp"
 #include "test_support.hpp"
 
@@ -33,6 +34,7 @@ const std::vector<BadCampaign>& cases() {
   // Files a message names are printed as the loader resolves them: the campaign's folder joined
   // with the reference.
   static const std::string data = test::data_path("");
+  static const std::string source = test::source_path("");
   static const std::vector<BadCampaign> list = {
       {"dispersions_unknown_key.yaml", ":7:3: dispersions.montecarlo: unknown key 'montecarlo'; did you mean 'monte_carlo'?"},
       {"duplicate_key.yaml", ":15:1: seed: duplicate key (first given on line 1)"},
@@ -62,7 +64,7 @@ const std::vector<BadCampaign>& cases() {
       {"mc_two_distributions.yaml", ":7:78: dispersions.monte_carlo.draw.mass_kg.normal: give only one of uniform, normal, truncated_normal, log_uniform, choice, found uniform, normal"},
       {"mc_uniform_reversed.yaml", ":7:52: dispersions.monte_carlo.draw.mass_kg.uniform: uniform needs [low, high] with low < high, got [330000, 250000]"},
       {"mc_unknown_distribution.yaml", ":7:43: dispersions.monte_carlo.draw.mass_kg.gaussian: unknown distribution 'gaussian'; valid distributions: uniform, normal, truncated_normal, log_uniform, choice"},
-      {"mc_unknown_parameter.yaml", ":7:33: dispersions.monte_carlo.draw.weight_kg: unknown parameter 'weight_kg'; valid parameters: altitude_ft, altitude_m, mach, tas_kt, tas_mps, heading_deg, delta_isa_K, mass_kg, xcg_pct_mac, cl_alpha_scale, cm_alpha_scale"},
+      {"mc_unknown_parameter.yaml", ":7:33: dispersions.monte_carlo.draw.weight_kg: unknown parameter 'weight_kg'; the dispersible parameters are listed by `fdibench run --help` and docs/campaign-format.md"},
       {"missing_seed.yaml", ":1:1: missing key 'seed' (expected a whole number 0 .. 18446744073709551615: every random draw derives from it)"},
       {"no_flights.yaml", ":2:10: flights: expected at least one flight"},
       {"parameter_set_twice.yaml", ":8:5: dispersions.parametric: parameter 'mass_kg' is set twice in one design (point, grid and extremes must not overlap)"},
@@ -72,6 +74,14 @@ const std::vector<BadCampaign>& cases() {
       {"seed_negative.yaml", ":1:7: seed: expected a whole number 0 .. 18446744073709551615, found '-1'"},
       {"seed_text.yaml", ":1:7: seed: expected a whole number 0 .. 18446744073709551615, found 'twenty'"},
       {"sensors_missing_file.yaml", ":4:10: sensors: sensor file not found: " + data + "sensors/none.yaml"},
+      {"parameter_quantity_twice.yaml", ":8:5: dispersions.parametric: 'altitude_ft' and 'altitude_m' both set the initial altitude: give one of them"},
+      {"fault_frequency_without_oscillation.yaml", ":9:12: dispersions.monte_carlo.draw.fault.frequency_hz: no fault case of the campaign has an oscillation: fault.frequency_hz would change nothing"},
+      {"fault_index_beyond_cases.yaml", ":8:12: dispersions.parametric.grid.fault2.onset_s: no fault case of the campaign has a fault 2: fault2.onset_s would change nothing"},
+      {"sensor_scale_without_error.yaml", ":8:67: dispersions.parametric.extremes.over.attitude_bias_scale: the sensor file gives iru.attitude no bias (bias_sigma and gm_sigma): attitude_bias_scale would change nothing"},
+      {"flight_parameter_on_recorded_flight.yaml", ":10:12: dispersions.monte_carlo.draw.mass_kg: flight " + source + "scenarios/flights/recorded-cruise.yaml is recorded (source: truth_csv): it is not simulated, so its flight point, mass and aerodynamics cannot be dispersed (flight 'recorded'; list mass_kg in its `fixed` to fly it at its own value)"},
+      {"coefficient_the_model_lacks.yaml", ":9:12: dispersions.monte_carlo.draw.cm_alpha_scale: cm_alpha_scale applies to the b747 aerodynamic model only (aircraft " + source + "scenarios/aircraft/rcam.yaml)"},
+      {"sensors_on_recorded_frames.yaml", ":9:12: dispersions.monte_carlo.draw.alpha_bias_deg: flight " + data + "recorded/alpha-1-2.yaml has recorded frames (source: measurements_csv): no sensor model makes them, so its sensors cannot be dispersed"},
+      {"fault_on_signal_not_recorded.yaml", ": fault_cases: fault case 'case-1' flies on flight 'recorded', whose frames are recorded in " + data + "recorded/alpha-1-2.csv without signal alpha_3: its faults[0] would act on nothing"},
       {"unknown_top_key.yaml", ":15:1: fault_case: unknown key 'fault_case'; did you mean 'fault_cases'?"},
   };
   return list;
@@ -83,7 +93,7 @@ TEST_P(BadCampaignFile, IsRefusedWithItsMessage) {
   const BadCampaign& c = GetParam();
   std::string got = "(loaded without an error)";
   try {
-    load_campaign_file(bad(c.file));
+    (void)load_campaign(bad(c.file));  // every file read, every check of the loaded campaign run
   } catch (const ConfigError& e) {
     got = e.what();
   }

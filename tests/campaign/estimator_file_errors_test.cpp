@@ -18,6 +18,7 @@
 #include "fdi/campaign/aircraft_file.hpp"
 #include "fdi/campaign/config_error.hpp"
 #include "fdi/campaign/estimator_file.hpp"
+#include "fdi/estimators/airdata_aekf.hpp"
 #include "fdi/estimators/ekf_chi2.hpp"
 #include "fdi/estimators/kinematic_aekf.hpp"
 #include "fdi/estimators/triplex_voter.hpp"
@@ -54,7 +55,7 @@ const std::vector<BadEstimatorFile>& bad_files() {
        ":3:12: estimators[0].type: unknown estimator type 'triplex_votr'; did you mean 'triplex_voter'?"},
       {"unknown_type_far.yaml",
        ":3:11: estimators[0].type: unknown estimator type 'kalman'; known types: kinematic_aekf, "
-       "ekf_chi2, triplex_voter"},
+       "ekf_chi2, triplex_voter, airdata_aekf"},
       {"missing_type.yaml", ":2:5: estimators[0]: missing key 'type' (expected a string)"},
       // Keys: did you mean, or the type's own keys.
       {"voter_key_typo.yaml",
@@ -103,6 +104,13 @@ const std::vector<BadEstimatorFile>& bad_files() {
        ":3:30: estimators[0].false_alarm_probability: expected a number in (0, 0.5), found 0.7"},
       {"chi2_rate_derivative_too_short.yaml",
        ":4:32: estimators[0].filter.rate_derivative_samples: expected an integer in [2, 32], found 1"},
+      {"airdata_key_typo.yaml",
+       ":3:5: estimators[0].b_cl_tua_s: unknown key 'b_cl_tua_s'; did you mean 'b_cl_tau_s'?"},
+      {"airdata_unknown_turbulence.yaml",
+       ":3:17: estimators[0].turbulence: expected one of none, light, moderate, severe, found 'strong'"},
+      {"airdata_lag_fraction_one.yaml", ":4:19: estimators[0].lag_fraction: expected a number in (0, 1), found 1"},
+      {"airdata_zero_b_cl_time_constant.yaml",
+       ":4:17: estimators[0].b_cl_tau_s: expected a number in (0, 3600], found 0"},
       // The shape of the file.
       {"empty_list.yaml", ":1:13: estimators: expected at least one estimator, found an empty list"},
       {"list_is_mapping.yaml", ":2:3: estimators: expected a sequence, found a mapping"},
@@ -147,13 +155,15 @@ TEST(EstimatorFiles, AMissingFileIsAConfigError) {
 // default-constructed one, field by field.
 TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
   const auto specs = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
-  ASSERT_EQ(specs.size(), 3u);
+  ASSERT_EQ(specs.size(), 4u);
   EXPECT_EQ(specs[0].type, "kinematic_aekf");
   EXPECT_EQ(specs[0].name, "aekf");
   EXPECT_EQ(specs[1].type, "ekf_chi2");
   EXPECT_EQ(specs[1].name, "ekf");
   EXPECT_EQ(specs[2].type, "triplex_voter");
   EXPECT_EQ(specs[2].name, "voter");
+  EXPECT_EQ(specs[3].type, "airdata_aekf");
+  EXPECT_EQ(specs[3].name, "airdata");
 
   auto expect_filter = [](const KinematicFilterParams& a, const KinematicFilterParams& d) {
     EXPECT_EQ(a.gravity_mps2, d.gravity_mps2);
@@ -204,6 +214,29 @@ TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
     EXPECT_EQ(a.speed_threshold_mps, d.speed_threshold_mps);
     EXPECT_EQ(a.confirm_s, d.confirm_s);
     EXPECT_EQ(a.readmit, d.readmit);
+  }
+  {
+    const auto& a = std::any_cast<const AirdataAekfParams&>(specs[3].params);
+    const AirdataAekfParams d;
+    EXPECT_EQ(a.gravity_mps2, d.gravity_mps2);
+    EXPECT_EQ(a.turbulence, d.turbulence);
+    EXPECT_EQ(a.wind_vertical_gradient_per_s, d.wind_vertical_gradient_per_s);
+    EXPECT_EQ(a.wind_horizontal_gradient_per_s, d.wind_horizontal_gradient_per_s);
+    EXPECT_EQ(a.lag_fraction, d.lag_fraction);
+    EXPECT_EQ(a.b_cl_tau_s, d.b_cl_tau_s);
+    EXPECT_EQ(a.b_cl_sigma, d.b_cl_sigma);
+    EXPECT_EQ(a.delta_isa_change_K, d.delta_isa_change_K);
+    EXPECT_EQ(a.z_c_change_m, d.z_c_change_m);
+    EXPECT_EQ(a.atmosphere_change_s, d.atmosphere_change_s);
+    EXPECT_EQ(a.lever_arm_correction, d.lever_arm_correction);
+    EXPECT_EQ(a.rate_derivative_samples, d.rate_derivative_samples);
+    EXPECT_EQ(a.vane_rate_correction, d.vane_rate_correction);
+    EXPECT_EQ(a.use_beta, d.use_beta);
+    EXPECT_EQ(a.min_airspeed_mps, d.min_airspeed_mps);
+    EXPECT_EQ(a.initial_sigma_wind_mps, d.initial_sigma_wind_mps);
+    EXPECT_EQ(a.initial_sigma_delta_isa_K, d.initial_sigma_delta_isa_K);
+    EXPECT_EQ(a.initial_sigma_z_c_m, d.initial_sigma_z_c_m);
+    EXPECT_EQ(a.fdi.enabled, d.fdi.enabled);
   }
   // Every type of the registry is in the file, and each builds on the default sensor suite.
   const SensorErrorBudget budget = error_budget(SensorSuiteSpec{}, SensorGeometry{}, 100.0);

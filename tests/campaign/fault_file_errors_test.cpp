@@ -205,9 +205,23 @@ TEST(ShippedFaultScenarios, Seed000TableOne) {
   EXPECT_FALSE(shipped("seed-000-case-6.yaml").faults[0].common);
 }
 
-// Seed 001 section 4, converted to SI: mbar (hPa) -> Pa.
-TEST(ShippedFaultScenarios, Seed001PressureFaults) {
+// Seed 001 section 4, converted to SI: mbar (hPa) -> Pa; times 80 s earlier (the paper's take-off
+// at 80 s, ours at 0). The default reads the slopes per minute, the literal file per second.
+TEST(ShippedFaultScenarios, Seed001PressureFaultsPerMinute) {
   const FaultCase c = shipped("seed-001-pressure-faults.yaml");
+  ASSERT_EQ(c.faults.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.faults[0].rate, 100.0);        // 60 mbar/min
+  EXPECT_DOUBLE_EQ(c.faults[1].rate, 10000.0 / 60);  // 100 mbar/min
+  EXPECT_DOUBLE_EQ(c.faults[0].onset_s, 35.0);
+  EXPECT_DOUBLE_EQ(c.faults[1].onset_s, 170.0);
+  ASSERT_TRUE(c.faults[1].end_s.has_value());
+  EXPECT_DOUBLE_EQ(*c.faults[1].end_s, 2035.0);
+  EXPECT_DOUBLE_EQ(c.faults[1].residual_bias, 100.0);
+  EXPECT_DOUBLE_EQ(c.max_detection_time_s, 30.0);
+}
+
+TEST(ShippedFaultScenarios, Seed001PressureFaultsLiteral) {
+  const FaultCase c = shipped("seed-001-pressure-faults-literal.yaml");
   ASSERT_EQ(c.faults.size(), 2u);
   const FaultSpec& ps = c.faults[0];
   EXPECT_EQ(ps.channel, Channel::ps);
@@ -216,14 +230,14 @@ TEST(ShippedFaultScenarios, Seed001PressureFaults) {
   EXPECT_TRUE(ps.common);
   EXPECT_EQ(ps.unit, FaultUnit::si);
   EXPECT_DOUBLE_EQ(ps.rate, 6000.0);  // 60 mbar/s
-  EXPECT_DOUBLE_EQ(ps.onset_s, 115.0);
+  EXPECT_DOUBLE_EQ(ps.onset_s, 35.0);
   const FaultSpec& pt = c.faults[1];
   EXPECT_EQ(pt.channel, Channel::pt);
   EXPECT_EQ(pt.sensors, (std::array<bool, 3>{true, true, true}));
   EXPECT_DOUBLE_EQ(pt.rate, 10000.0);  // 100 mbar/s
-  EXPECT_DOUBLE_EQ(pt.onset_s, 250.0);
+  EXPECT_DOUBLE_EQ(pt.onset_s, 170.0);
   ASSERT_TRUE(pt.end_s.has_value());
-  EXPECT_DOUBLE_EQ(*pt.end_s, 2115.0);
+  EXPECT_DOUBLE_EQ(*pt.end_s, 2035.0);
   EXPECT_DOUBLE_EQ(pt.residual_bias, 100.0);
 }
 

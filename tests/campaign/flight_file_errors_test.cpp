@@ -66,11 +66,17 @@ const std::vector<BadFileCase>& bad_files() {
        ":3:10: initial: cannot be trimmed: no steady flight found at 600 m, 50.00 m/s (required CL "
        "= 3.133): too slow for this mass, or outside the model's range"},
       {"flight_nested_key_unknown.yaml", Kind::flight,
-       ":4:32: air.humidity_pct: unknown key 'humidity_pct'; valid keys: baro_correction_m, "
-       "delta_isa_K, shear_reference_altitude_m, turbulence, wind_ned_mps, wind_shear_ned_per_m, "
-       "wind_table"},
+       ":4:32: air.humidity_pct: unknown key 'humidity_pct'; valid keys: atmosphere_table, "
+       "baro_correction_m, delta_isa_K, shear_reference_altitude_m, turbulence, wind_ned_mps, "
+       "wind_shear_ned_per_m, wind_table"},
       {"flight_turbulence_not_a_mapping.yaml", Kind::flight,
        ":4:44: air.turbulence: expected a mapping, found 'moderate'"},
+      // The turbulence band's edge (DrydenSpec::max_frequency_hz): positive, given one way.
+      {"flight_turbulence_band_zero.yaml", Kind::flight,
+       ":4:56: air.turbulence.max_frequency_hz: expected a number in (0, 50], found 0"},
+      {"flight_turbulence_band_twice.yaml", Kind::flight,
+       ":4:71: air.turbulence.max_frequency_hz: give the band's edge either as max_frequency_hz or "
+       "as omega_max, not both"},
       {"flight_rotating_earth_with_gravity.yaml", Kind::flight,
        ":4:58: earth.gravity_mps2: the rotating Earth uses WGS-84 gravity; gravity_mps2 is for "
        "model: flat"},
@@ -90,6 +96,19 @@ const std::vector<BadFileCase>& bad_files() {
       {"flight_wind_table_not_increasing.yaml", Kind::flight,
        ":7:20: air.wind_table[1].altitude_m: expected altitudes in increasing order, found 400 "
        "after 500"},
+      // ISA offsets by altitude (AtmosphereProfile): the table or the constants, rows in order.
+      {"flight_atmosphere_table_with_constant.yaml", Kind::flight,
+       ":5:16: air.delta_isa_K: give the offsets either as constants or in atmosphere_table's rows, "
+       "not both"},
+      {"flight_atmosphere_table_not_increasing.yaml", Kind::flight,
+       ":7:20: air.atmosphere_table[1].altitude_m: expected altitudes in increasing order, found 0 "
+       "after 3000"},
+      {"flight_atmosphere_table_row_key_typo.yaml", Kind::flight,
+       ":7:7: air.atmosphere_table[1]: missing key 'baro_correction_m' (expected a number in [-1000, "
+       "1000])"},
+      {"flight_atmosphere_table_offset_out_of_range.yaml", Kind::flight,
+       ":6:60: air.atmosphere_table[0].baro_correction_m: expected a number in [-1000, 1000], found "
+       "1500"},
       {"flight_wind_two_components.yaml", Kind::flight,
        ":4:21: air.wind_ned_mps: expected a sequence of 3 numbers, found 2 values"},
       {"flight_top_level_sequence.yaml", Kind::flight,

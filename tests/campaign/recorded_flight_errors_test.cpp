@@ -153,6 +153,9 @@ const std::vector<BadRecordedCase>& bad_files() {
       {"recorded_with_wind.yaml",
        ":4:37: air.wind_ned_mps: a recorded flight's wind is in its file (wn, we, wd, or derived from "
        "vn, ve, vd)"},
+      {"recorded_with_atmosphere_table.yaml",
+       ":7:5: air.atmosphere_table: a recorded flight's Ps and Ts come from constant offsets "
+       "(delta_isa_K, baro_correction_m)"},
   };
   return cases;
 }

@@ -108,12 +108,13 @@ TEST_F(EstimateCli, DoubleRunawayMakesTheVoterFlagTheHealthySensor) {
   EXPECT_NE(r.err.find("voter: flagged alpha_3 at 31."), std::string::npos) << r.err;
   const Csv c = read_csv(csv);
 
-  // t, then 3 estimators x 3 channels x (hat, 3 scores, 3 flags), in the file's order.
-  ASSERT_EQ(c.header.size(), 1u + 3u * 3u * 7u);
+  // t, then 4 estimators x 3 channels x (hat, 3 scores, 3 flags), in the file's order (the
+  // air-data AEKF last: the voter's columns are the third block).
+  ASSERT_EQ(c.header.size(), 1u + 4u * 3u * 7u);
   EXPECT_EQ(c.header[0], "t");
   EXPECT_EQ(c.header[1], "aekf.V_tas_hat");
   EXPECT_EQ(c.header[22], "ekf.V_tas_hat");
-  const std::vector<std::string> voter(c.header.begin() + 43, c.header.end());
+  const std::vector<std::string> voter(c.header.begin() + 43, c.header.begin() + 64);
   EXPECT_EQ(voter, (std::vector<std::string>{
                        "voter.V_tas_hat", "voter.score_V_tas_1", "voter.score_V_tas_2", "voter.score_V_tas_3",
                        "voter.flag_V_tas_1", "voter.flag_V_tas_2", "voter.flag_V_tas_3", "voter.alpha_hat",

@@ -32,6 +32,7 @@ struct EstimateOptions {
   std::string flight, sensors, estimators, out;
   std::optional<std::string> faults;
   std::optional<unsigned long long> seed;
+  bool air_data_channels = false;
 };
 
 // The first flag of each sensor of the three CSV channels, for the summary on stderr.
@@ -70,6 +71,9 @@ Command add_estimate_command(CLI::App& app) {
   sub->add_option("--seed", o->seed,
                   fmt::format("Seed of the run: every sensor error and random fault draw (default {}); the "
                               "turbulence keeps the flight file's seed", kDefaultSeed));
+  sub->add_flag("--air-data-channels", o->air_data_channels,
+                "Also the columns of cas, mach, ps, pt and tt (seed 001's air-data AEKF: its CAS and Mach, "
+                "its pressure and temperature probes)");
   sub->footer(
       "The flight is simulated once; its truth goes through the sensor suite, where the faults act\n"
       "on the measurements, and every estimator sees the same frames in time order (never the\n"
@@ -128,7 +132,7 @@ Command add_estimate_command(CLI::App& app) {
       std::cerr << "error: cannot write " << o->out << '\n';
       return kExitFailure;
     }
-    EstimateCsvWriter writer(out, names);
+    EstimateCsvWriter writer(out, names, {}, o->air_data_channels);
     std::vector<const EstimatorOutput*> outputs(estimators.size(), nullptr);
     long rows = 0;
     bool first = true;

@@ -17,6 +17,7 @@
 #include "fdi/campaign/parameters.hpp"
 #include "fdi/campaign/report.hpp"
 #include "fdi/campaign/version.hpp"
+#include "fdi/models/constants.hpp"
 
 namespace fdi::cli {
 namespace {
@@ -76,7 +77,7 @@ std::string utc_now() {
 
 std::string parameters_help() {
   std::string s = "Dispersible parameters (docs/campaign-format.md):\n";
-  for (const auto& p : dispersible_parameters()) s += fmt::format("  {:<16} {:<6} {}\n", p.name, p.unit, p.description);
+  for (const auto& p : dispersible_parameters()) s += fmt::format("  {:<26} {:<5} {}\n", p.name, p.unit, p.description);
   return s;
 }
 
@@ -143,6 +144,7 @@ Command add_run_command(CLI::App& app) {
     std::signal(SIGINT, on_sigint);
     const CampaignSummary s = run_campaign(campaign, table, store, ro);
     std::signal(SIGINT, SIG_DFL);
+    table = RunTable{};  // the report reads the database only: the peak memory is one or the other
     if (s.interrupted) {
       std::cerr << fmt::format("interrupted: {} of {} runs stored in {}; complete them with --resume\n",
                                s.stored_before + s.ran, s.runs, db);
@@ -173,6 +175,7 @@ Command add_validate_command(CLI::App& app) {
 Command add_report_command(CLI::App& app) {
   struct Opt {
     std::string db, format = "md", out;
+    std::vector<double> estimation_lambdas;  // lambda_CAS (kt), lambda_alpha (deg)
   };
   auto o = std::make_shared<Opt>();
   CLI::App* sub = app.add_subcommand("report", "Print the detection / DTP / false-alarm tables of a results database");
@@ -180,10 +183,29 @@ Command add_report_command(CLI::App& app) {
   sub->add_option("--format", o->format, "md (seed 000 Table 2 columns first), csv, latex or json")
       ->check(CLI::IsMember({"md", "csv", "latex", "json"}));
   sub->add_option("--out", o->out, "Write the table to this file instead of standard output");
+  sub->add_option("--estimation-errors", o->estimation_lambdas,
+                  "LAMBDA_CAS_KT LAMBDA_ALPHA_DEG: instead, the largest CAS and AoA estimation errors of the "
+                  "fault runs per flight, Mach bin and estimator, over these target errors (seed 001 Figs. 6-7; "
+                  "md or json)")
+      ->expected(2);
   sub->footer("Computed from the database only. docs/analysis.md defines every column.");
   return [o]() -> int {
     const ResultsStore store(o->db, ResultsStore::Mode::read);
-    const std::string table = write_table(report_rows(store), *table_format_from_name(o->format));
+    std::string table;
+    if (!o->estimation_lambdas.empty()) {
+      EstimationTableParams p;
+      p.lambda_cas_mps = o->estimation_lambdas[0] * kKtToMps;
+      p.lambda_alpha_rad = o->estimation_lambdas[1] * kDegToRad;
+      std::string why;
+      if (!p.is_valid(&why) || (o->format != "md" && o->format != "json")) {
+        std::cerr << "error: --estimation-errors: " << (why.empty() ? "the table is written as md or json" : why) << '\n';
+        return kExitUsage;
+      }
+      const auto rows = estimation_table(estimation_records(store), p);
+      table = o->format == "json" ? estimation_table_json(rows, p) : estimation_table_markdown(rows, p);
+    } else {
+      table = write_table(report_rows(store), *table_format_from_name(o->format));
+    }
     if (o->out.empty()) {
       std::cout << table;
     } else {
@@ -211,7 +233,9 @@ Command add_replay_command(CLI::App& app) {
       ->required();
   sub->footer(
       "The campaign is read again from the file the database names; its files must be unchanged\n"
-      "(same hash), so that the replay is the stored run.");
+      "(same hash), so that the replay is the stored run. The replayed scores (and the history, when\n"
+      "the campaign stored this run's) are compared with the stored ones bit for bit: exit 1 if they\n"
+      "differ (the CSV is written all the same).");
   return [o]() -> int {
     const ResultsStore store(o->db, ResultsStore::Mode::read);
     const LoadedCampaign c = load_campaign(store.meta().campaign_file);
@@ -234,11 +258,17 @@ Command add_replay_command(CLI::App& app) {
       std::cerr << "error: the run failed: " << r.error << '\n';
       return kExitFailure;
     }
+    // The replay is the stored run or it says so: every estimator's score, and the history when
+    // the campaign stored one, compared bit for bit.
     const auto stored = store.run(o->run);
-    if (stored && stored->estimators.size() == r.estimators.size()) {
-      for (std::size_t i = 0; i < r.estimators.size(); ++i)
-        if (stored->estimators[i].score_json != r.estimators[i].score_json)
-          std::cerr << "warning: the replayed score of " << r.estimators[i].estimator << " differs from the stored one\n";
+    std::string differs;
+    if (stored) {
+      if (stored->estimators.size() != r.estimators.size()) differs = "estimators";
+      for (std::size_t i = 0; differs.empty() && i < r.estimators.size(); ++i)
+        if (stored->estimators[i].estimator != r.estimators[i].estimator ||
+            stored->estimators[i].score_json != r.estimators[i].score_json)
+          differs = "score of " + r.estimators[i].estimator;
+      if (differs.empty() && !stored->history_csv.empty() && stored->history_csv != r.history_csv) differs = "history";
     }
     const std::filesystem::path p(o->out);
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
@@ -249,6 +279,17 @@ Command add_replay_command(CLI::App& app) {
       return kExitFailure;
     }
     std::cerr << "wrote " << o->out << '\n';
+    if (!stored) {
+      std::cerr << "note: " << o->run << " is not stored in " << o->db << " yet (fdibench run --resume): nothing to compare\n";
+    } else if (!differs.empty()) {
+      std::cerr << fmt::format("error: the replayed {} differs from the one stored in {}: fdibench or its build changed "
+                               "since the campaign ran\n",
+                               differs, o->db);
+      return kExitFailure;
+    } else {
+      std::cerr << (stored->history_csv.empty() ? "the replayed scores equal the stored ones\n"
+                                                : "the replayed scores and history equal the stored ones\n");
+    }
     return kExitOk;
   };
 }

@@ -32,20 +32,23 @@ Command add_list_command(CLI::App& app) {
                              m.version);
     if (!m.shard.empty()) std::cout << "shard     " << m.shard << '\n';
     std::cout << "finished  " << store.finished_at().value_or("no (resume it with fdibench run --resume)") << '\n';
-    const auto runs = store.runs();
+    // Equal digests, equal results: compare a resumed, a sharded and merged, or another machine's run.
+    std::cout << "digest    " << store.results_digest() << '\n';
     std::map<std::string, std::pair<int, int>> per_case;  // runs, failed
-    for (const auto& r : runs) {
-      auto& c = per_case[r.fault_case];
-      ++c.first;
-      if (!r.ok) ++c.second;
-    }
-    std::cout << fmt::format("runs      {}\n\n{:<32} {:>6} {:>7}\n", runs.size(), "fault case", "runs", "failed");
+    std::size_t count = 0;
+    std::string listing;
+    store.for_each_run(
+        [&](const StoredRun& r) {
+          auto& c = per_case[r.fault_case];
+          ++c.first;
+          if (!r.ok) ++c.second;
+          ++count;
+          if (o->runs) listing += r.run_key + (r.ok ? "  ok" : "  FAILED: " + r.error) + '\n';
+        },
+        false);
+    std::cout << fmt::format("runs      {}\n\n{:<32} {:>6} {:>7}\n", count, "fault case", "runs", "failed");
     for (const auto& [name, c] : per_case) std::cout << fmt::format("{:<32} {:>6} {:>7}\n", name, c.first, c.second);
-    if (o->runs) {
-      std::cout << '\n';
-      for (const auto& r : runs)
-        std::cout << r.run_key << (r.ok ? "  ok" : "  FAILED: " + r.error) << '\n';
-    }
+    if (o->runs) std::cout << '\n' << listing;
     return kExitOk;
   };
 }
@@ -62,7 +65,7 @@ Command add_merge_command(CLI::App& app) {
   return [o]() -> int {
     merge_results(o->out, o->inputs);
     const ResultsStore merged(o->out, ResultsStore::Mode::read);
-    std::cout << fmt::format("merged {} databases, {} runs, into {}\n", o->inputs.size(), merged.runs().size(), o->out);
+    std::cout << fmt::format("merged {} databases, {} runs, into {}\n", o->inputs.size(), merged.stored_run_keys().size(), o->out);
     return kExitOk;
   };
 }

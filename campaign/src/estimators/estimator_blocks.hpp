@@ -14,6 +14,7 @@ namespace fdi {
 EstimatorType triplex_voter_block();
 EstimatorType kinematic_aekf_block();
 EstimatorType ekf_chi2_block();
+EstimatorType airdata_aekf_block();
 
 // `filter: {gravity_mps2, integrator, lever_arm_correction, rate_derivative_samples,
 // lag_compensation, vane_rate_correction, initial_sigma_*, min_airspeed_mps, model_error: {...}}`,

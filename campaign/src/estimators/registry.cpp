@@ -9,6 +9,7 @@ const std::vector<EstimatorType>& estimator_types() {
       kinematic_aekf_block(),
       ekf_chi2_block(),
       triplex_voter_block(),
+      airdata_aekf_block(),
   };
   return types;
 }

@@ -10,6 +10,7 @@
 #include <time.h>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -19,12 +20,12 @@
 
 #include "fdi/analysis/run_scorer.hpp"
 #include "fdi/campaign/estimate_csv.hpp"
+#include "fdi/campaign/flight_sample_build.hpp"
 #include "fdi/campaign/flight_truth.hpp"
 #include "fdi/campaign/parameters.hpp"
 #include "fdi/campaign/progress.hpp"
 #include "fdi/campaign/score_json.hpp"
 #include "fdi/models/sensors/error_budget.hpp"
-#include "fdi/models/sensors/sensor_suite.hpp"
 
 namespace fdi {
 namespace {
@@ -79,19 +80,48 @@ const std::vector<std::string>& history_columns() {
   return c;
 }
 
-// One fault case flown on the sample's truth: its own sensor suite (same streams as the other
-// cases: common random numbers), its own estimators and scorers.
+// One fault case flown on the sample: its frames (its own sensor suite, on the same streams as
+// the other cases: common random numbers; or the recorded frames with its faults), its own
+// estimators and scorers.
 struct Lane {
-  const RunEntry* run = nullptr;
-  std::unique_ptr<SensorSuite> suite;
+  RunFrames* frames = nullptr;
   std::vector<std::unique_ptr<Estimator>> estimators;
   std::vector<RunScorer> scorers;
   std::vector<const EstimatorOutput*> outputs;
   std::unique_ptr<std::ostringstream> history;
   std::unique_ptr<EstimateCsvWriter> writer;
   std::vector<double> leading;
+  bool first = true;  // the first frame resets the estimators
   std::string error;  // non-empty: this run failed
 };
+
+// Recorded frames have no truth: the scores keep the flags, the estimation errors stay empty.
+ChannelValues no_truth() {
+  ChannelValues v;
+  v.fill(kNaN);
+  return v;
+}
+
+void step_lane(Lane& lane, const MeasurementFrame& frame, const TruthSample* truth, const ChannelValues& cv) {
+  if (lane.first) {
+    for (auto& est : lane.estimators) est->reset(frame);
+    lane.first = false;
+    return;
+  }
+  for (std::size_t i = 0; i < lane.estimators.size(); ++i) {
+    lane.outputs[i] = &lane.estimators[i]->step(frame);
+    lane.scorers[i].step(*lane.outputs[i], cv);
+  }
+  if (lane.writer) {
+    lane.leading[0] = truth ? truth->tas_mps : kNaN;
+    lane.leading[1] = truth ? truth->alpha : kNaN;
+    lane.leading[2] = truth ? truth->beta : kNaN;
+    int j = 3;
+    for (Channel ch : {Channel::vtas, Channel::alpha, Channel::beta})
+      for (int i = 0; i < kAdiruCount; ++i) lane.leading[j++] = frame(ch, i);
+    lane.writer->write(frame.t, lane.outputs, lane.leading);
+  }
+}
 
 }  // namespace
 
@@ -123,33 +153,27 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
   std::vector<std::string> names;
   for (const auto& e : c.estimators) names.push_back(e.name);
   try {
-    const RunInputs nominal{c.flights[s.flight]};
-    RunInputs in = nominal;
-    const auto& fixed = c.spec.flights[s.flight].fixed;
-    for (const auto& v : s.values)
-      if (std::find(fixed.begin(), fixed.end(), v.name) == fixed.end()) find_parameter(v.name)->apply(in, v.value);
-    if (in.flight.turbulence) in.flight.turbulence->seed = stream_seed(s, "turbulence");
-    const PreparedFlight flight = prepare_flight(in.flight);
-    const double rate = in.flight.rate_hz;
-    const SensorGeometry geometry = sensor_geometry(in.flight.aircraft);
-    // The estimators know the nominal aircraft's geometry, not the run's dispersed CG.
-    const SensorErrorBudget budget = error_budget(c.sensors, sensor_geometry(nominal.flight.aircraft), rate);
+    FlightSampleBuild built = build_flight_sample(c, table, sample_index, runs);
+    const bool recorded = has_recorded_measurements(built.inputs.flight);
+    // The estimators know the nominal aircraft's geometry and sensors, not the run's dispersed ones.
+    const SensorErrorBudget budget =
+        error_budget(c.sensors, sensor_geometry(built.nominal.flight.aircraft), built.inputs.flight.rate_hz);
     std::vector<Lane> lanes(runs.size());
     for (std::size_t k = 0; k < runs.size(); ++k) {
       Lane& lane = lanes[k];
-      lane.run = &table.runs[runs[k]];
-      const FaultCase& fc = c.fault_cases[lane.run->fault_case];
+      lane.frames = &built.runs[k];
+      lane.error = lane.frames->error;
+      if (!lane.error.empty()) continue;
       try {
-        lane.suite = std::make_unique<SensorSuite>(c.sensors, geometry, rate, stream_seed(s, "sensors"), fc);
-        const FaultTruth truth = fault_truth(fc);
+        const FaultTruth truth = fault_truth(built.inputs.fault_cases[k]);
         for (const auto& spec : c.estimators) {
-          lane.estimators.push_back(build_estimator(spec, {budget, nominal.flight.aircraft}));
+          lane.estimators.push_back(build_estimator(spec, {budget, built.nominal.flight.aircraft}));
           RunScorerParams p;
           p.confirm_samples = lane.estimators.back()->confirm_samples();
           lane.scorers.emplace_back(truth, p);
         }
         lane.outputs.assign(lane.estimators.size(), nullptr);
-        if (keep_history && keep_history(*lane.run)) {
+        if (keep_history && keep_history(table.runs[runs[k]])) {
           lane.history = std::make_unique<std::ostringstream>();
           lane.writer = std::make_unique<EstimateCsvWriter>(*lane.history, names, history_columns());
           lane.leading.assign(history_columns().size(), kNaN);
@@ -158,33 +182,28 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
         lane.error = ex.what();
       }
     }
-    bool first = true;
-    const auto err = run_flight(flight, [&](const TruthSample& truth) {
-      const ChannelValues cv = channel_truth(truth);
-      for (Lane& lane : lanes) {
-        if (!lane.error.empty()) continue;
-        const MeasurementFrame& frame = lane.suite->step(truth);
-        if (first) {
-          for (auto& est : lane.estimators) est->reset(frame);
-          continue;
-        }
-        for (std::size_t i = 0; i < lane.estimators.size(); ++i) {
-          lane.outputs[i] = &lane.estimators[i]->step(frame);
-          lane.scorers[i].step(*lane.outputs[i], cv);
-        }
-        if (lane.writer) {
-          lane.leading[0] = truth.tas_mps;
-          lane.leading[1] = truth.alpha;
-          lane.leading[2] = truth.beta;
-          int j = 3;
-          for (Channel ch : {Channel::vtas, Channel::alpha, Channel::beta})
-            for (int i = 0; i < kAdiruCount; ++i) lane.leading[j++] = frame(ch, i);
-          lane.writer->write(frame.t, lane.outputs, lane.leading);
+    // Every lane in lockstep on the one truth stream (or the recorded rows): nothing per step kept.
+    std::optional<SimError> err;
+    if (recorded) {
+      const ChannelValues cv = no_truth();
+      for (bool more = true; more;) {
+        more = false;
+        for (Lane& lane : lanes) {
+          if (!lane.error.empty()) continue;
+          if (const MeasurementFrame* frame = lane.frames->next(nullptr)) {
+            step_lane(lane, *frame, nullptr, cv);
+            more = true;
+          }
         }
       }
-      first = false;
-      return true;
-    });
+    } else {
+      err = run_flight(built.flight, [&](const TruthSample& truth) {
+        const ChannelValues cv = channel_truth(truth);
+        for (Lane& lane : lanes)
+          if (lane.error.empty()) step_lane(lane, *lane.frames->next(&truth), &truth, cv);
+        return true;
+      });
+    }
     if (err) {
       fail_all(fmt::format("simulation failed at t = {:.4f} s: {}", err->t, err->reason));
     } else {
@@ -226,28 +245,31 @@ CampaignSummary run_campaign(const LoadedCampaign& c, const RunTable& table, Res
   CampaignSummary summary;
   summary.runs = table.runs.size();
   const std::set<std::string> stored = store.stored_run_keys();
-  // The runs still to do, grouped by flight sample.
-  std::vector<std::vector<int>> pending(table.samples.size());
-  for (int r = 0; r < static_cast<int>(table.runs.size()); ++r) {
-    if (stored.count(table.runs[r].key)) {
-      ++summary.stored_before;
-      continue;
-    }
-    pending[table.runs[r].sample].push_back(r);
+  // The runs still to do, grouped by flight sample in one flat list (a few bytes per run: memory
+  // stays flat): those of sample i are todo[first[i] .. first[i + 1]).
+  std::vector<std::size_t> first(table.samples.size() + 1, 0);
+  std::vector<bool> done(table.runs.size(), false);
+  for (std::size_t r = 0; r < table.runs.size(); ++r) {
+    done[r] = stored.count(table.runs[r].key) > 0;
+    if (done[r]) ++summary.stored_before;
+    else ++first[table.runs[r].sample + 1];
+  }
+  for (std::size_t i = 0; i < table.samples.size(); ++i) first[i + 1] += first[i];
+  std::vector<int> todo(first.back());
+  {
+    std::vector<std::size_t> next(first.begin(), first.end() - 1);
+    for (std::size_t r = 0; r < table.runs.size(); ++r)
+      if (!done[r]) todo[next[table.runs[r].sample]++] = static_cast<int>(r);
   }
   std::vector<int> samples;
-  for (int i = 0; i < static_cast<int>(pending.size()); ++i)
-    if (!pending[i].empty()) samples.push_back(i);
+  for (std::size_t i = 0; i < table.samples.size(); ++i)
+    if (first[i + 1] > first[i]) samples.push_back(static_cast<int>(i));
 
   // Time histories: the first `histories_per_case` runs of each fault case in the order of the
   // whole campaign's table (not this shard's, so that shards keep the same ones), and the listed
   // ones.
-  std::set<std::string> history_keys(c.spec.history_runs.begin(), c.spec.history_runs.end());
-  {
-    std::vector<int> per_case(c.spec.fault_cases.size(), 0);
-    for (const auto& r : build_run_table(c.spec).runs)
-      if (per_case[r.fault_case]++ < c.spec.histories_per_case) history_keys.insert(r.key);
-  }
+  const std::vector<std::string> listed = history_run_keys(c.spec);
+  const std::set<std::string> history_keys(listed.begin(), listed.end());
   const auto keep_history = [&](const RunEntry& r) { return history_keys.count(r.key) > 0; };
 
   std::mutex mutex;  // the batch, the store, the progress
@@ -266,7 +288,10 @@ CampaignSummary run_campaign(const LoadedCampaign& c, const RunTable& table, Res
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         if (options.stop && options.stop->load()) return;
-        std::vector<StoredRun> records = run_flight_sample(c, table, samples[i], pending[samples[i]], keep_history);
+        const std::size_t k = static_cast<std::size_t>(samples[i]);
+        const std::vector<int> runs(todo.begin() + static_cast<std::ptrdiff_t>(first[k]),
+                                    todo.begin() + static_cast<std::ptrdiff_t>(first[k + 1]));
+        std::vector<StoredRun> records = run_flight_sample(c, table, samples[i], runs, keep_history);
         const std::lock_guard<std::mutex> lock(mutex);
         for (auto& r : records) {
           ++summary.ran;

@@ -8,6 +8,7 @@
 #include "fdi/campaign/fault_file.hpp"
 #include "fdi/campaign/sensor_file.hpp"
 #include "fdi/campaign/yaml_decoder.hpp"
+#include "campaign_checks.hpp"
 
 namespace fdi {
 namespace {
@@ -114,6 +115,8 @@ LoadedCampaign load_campaign(const std::string& path) {
                         fmt::format("the sensors of {} cannot be sampled by the frames of flight '{}' ({:g} Hz): {}",
                                     c.spec.sensors_file, c.spec.flights[i].name, c.flights[i].rate_hz, why));
   }
+  check_dispersions(c);
+  check_faults_on_recorded_frames(c);
   return c;
 }
 

@@ -43,6 +43,9 @@ ParameterSet extremes_values(const ParametricDesign& d, std::size_t c) {
 
 }  // namespace
 
+std::string parametric_key(std::size_t i) { return fmt::format("p{:03}", i); }
+std::string monte_carlo_key(std::size_t i) { return fmt::format("mc{:03}", i); }
+
 std::size_t ParametricDesign::size() const {
   if (empty()) return 0;
   std::size_t n = points.empty() ? 1 : points.size();
@@ -68,7 +71,7 @@ std::vector<DesignSample> expand_parametric(const ParametricDesign& d) {
       }
       for (std::size_t c = 0; c < ext; ++c) {
         DesignSample s;
-        s.key = fmt::format("p{:03}", out.size());
+        s.key = parametric_key(out.size());
         s.values = point;
         s.values.insert(s.values.end(), grid_values.begin(), grid_values.end());
         const ParameterSet e = extremes_values(d, c);
@@ -85,13 +88,13 @@ std::vector<DesignSample> draw_monte_carlo(const MonteCarloDesign& d, std::uint6
   if (d.runs <= 0) return out;
   const std::size_t n = static_cast<std::size_t>(d.runs);
   const std::size_t dims = d.draws.size();
-  // u[i][j]: the uniform of sample i, parameter j.
-  std::vector<std::vector<double>> u(n, std::vector<double>(dims, 0.5));
+  // u[i * dims + j]: the uniform of sample i, parameter j (one block: 8 bytes a value).
+  std::vector<double> u(n * dims, 0.5);
   switch (d.sampler) {
     case MonteCarloDesign::Sampler::random:
       for (std::size_t i = 0; i < n; ++i) {
         Rng rng(derive_seed(seed, fmt::format("mc/{}", i)));
-        for (std::size_t j = 0; j < dims; ++j) u[i][j] = open_uniform(rng);
+        for (std::size_t j = 0; j < dims; ++j) u[i * dims + j] = open_uniform(rng);
       }
       break;
     case MonteCarloDesign::Sampler::latin_hypercube:
@@ -105,7 +108,7 @@ std::vector<DesignSample> draw_monte_carlo(const MonteCarloDesign& d, std::uint6
           std::swap(perm[i], perm[std::min(k, i)]);
         }
         for (std::size_t i = 0; i < n; ++i) {
-          u[i][j] = (static_cast<double>(perm[i]) + open_uniform(rng)) / static_cast<double>(n);
+          u[i * dims + j] = (static_cast<double>(perm[i]) + open_uniform(rng)) / static_cast<double>(n);
         }
       }
       break;
@@ -114,7 +117,7 @@ std::vector<DesignSample> draw_monte_carlo(const MonteCarloDesign& d, std::uint6
       const SobolSequence sobol(static_cast<int>(dims), true, derive_seed(seed, "sobol"));
       for (std::size_t i = 0; i < n; ++i) {
         const std::vector<double> p = sobol.point(static_cast<std::uint32_t>(i));
-        for (std::size_t j = 0; j < dims; ++j) u[i][j] = p[j] + 0x1.0p-33;  // inside (0, 1)
+        for (std::size_t j = 0; j < dims; ++j) u[i * dims + j] = p[j] + 0x1.0p-33;  // inside (0, 1)
       }
       break;
     }
@@ -122,8 +125,9 @@ std::vector<DesignSample> draw_monte_carlo(const MonteCarloDesign& d, std::uint6
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     DesignSample s;
-    s.key = fmt::format("mc{:03}", i);
-    for (std::size_t j = 0; j < dims; ++j) s.values.push_back({d.draws[j].first, d.draws[j].second.quantile(u[i][j])});
+    s.key = monte_carlo_key(i);
+    s.values.reserve(dims);
+    for (std::size_t j = 0; j < dims; ++j) s.values.push_back({d.draws[j].first, d.draws[j].second.quantile(u[i * dims + j])});
     out.push_back(std::move(s));
   }
   return out;

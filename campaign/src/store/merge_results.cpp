@@ -26,11 +26,18 @@ void merge_results(const std::string& out_path, const std::vector<std::string>& 
   std::set<std::string> seen;
   bool all_finished = true;
   for (std::size_t i = 0; i < in.size(); ++i) {
-    std::vector<StoredRun> runs = in[i]->runs();
-    for (const auto& r : runs)
+    // In batches, one run read at a time: a shard's histories need not fit in memory at once.
+    std::vector<StoredRun> batch;
+    in[i]->for_each_run([&](const StoredRun& r) {
       if (!seen.insert(r.run_key).second)
         throw StoreError(fmt::format("{}: run {} is also in another input", inputs[i], r.run_key));
-    out.append(runs);
+      batch.push_back(r);
+      if (batch.size() == 256) {
+        out.append(batch);
+        batch.clear();
+      }
+    });
+    out.append(batch);
     all_finished = all_finished && in[i]->finished_at().has_value();
   }
   if (all_finished) {

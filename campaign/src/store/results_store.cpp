@@ -123,6 +123,9 @@ ResultsStore::ResultsStore(const std::string& path, Mode mode, const CampaignMet
     throw StoreError(fmt::format("{}: cannot open the results database: {}", path, why));
   }
   sqlite3_busy_timeout(db_, 5000);
+  // Runs are appended and read in key order: 1 MB of page cache (half the default) keeps the
+  // memory of a large campaign flat at no measurable cost (bench/README.md, peak_rss).
+  exec("PRAGMA cache_size=-1024");
   try {
     // A file that is not a database fails here, on the first read of its header.
     bool fresh = false;
@@ -266,69 +269,107 @@ std::optional<std::string> ResultsStore::finished_at() const {
   return std::nullopt;
 }
 
+namespace {
+
+// The run columns of `runs`, joined with its timing and (optionally) history.
+std::string run_query(bool histories, const std::string& where) {
+  return std::string("SELECT runs.run_key, flight, sample, fault_case, parameters, seed, ok, error, "
+                     "coalesce(timing.cpu_s, 0), ") +
+         (histories ? "coalesce(histories.csv, '')" : "''") +
+         " FROM runs LEFT JOIN timing ON timing.run_key = runs.run_key" +
+         (histories ? " LEFT JOIN histories ON histories.run_key = runs.run_key" : "") + where +
+         " ORDER BY runs.run_key";
+}
+
+StoredRun run_of(const Statement& r) {
+  StoredRun rec;
+  rec.run_key = r.text(0);
+  rec.flight = r.text(1);
+  rec.sample = r.text(2);
+  rec.fault_case = r.text(3);
+  rec.parameters_json = r.text(4);
+  rec.seed = std::stoull(r.text(5));
+  rec.ok = r.integer(6) != 0;
+  rec.error = r.text(7);
+  rec.cpu_s = r.real(8);
+  rec.history_csv = r.text(9);
+  return rec;
+}
+
+const char* kScoreColumns = "SELECT run_key, estimator, detected, missed, late, false_alarm, isolation_ok, dtp, score FROM scores";
+
+StoredScore score_of(const Statement& s) {
+  StoredScore e;
+  e.estimator = s.text(1);
+  e.detected = s.integer(2) != 0;
+  e.missed = s.integer(3) != 0;
+  e.late = s.integer(4) != 0;
+  e.false_alarm = s.integer(5) != 0;
+  e.isolation_ok = s.integer(6) != 0;
+  e.dtp = s.is_null(7) ? std::numeric_limits<double>::quiet_NaN() : s.real(7);
+  e.score_json = s.text(8);
+  return e;
+}
+
+}  // namespace
+
+void ResultsStore::for_each_run(const std::function<void(const StoredRun&)>& visit, bool histories) const {
+  // Two cursors in run-key order, walked together: each run takes the scores of its key.
+  Statement r(db_, run_query(histories, ""));
+  Statement s(db_, std::string(kScoreColumns) + " ORDER BY run_key, rowid");
+  bool score_row = s.step();
+  while (r.step()) {
+    StoredRun rec = run_of(r);
+    while (score_row && s.text(0) < rec.run_key) score_row = s.step();
+    while (score_row && s.text(0) == rec.run_key) {
+      rec.estimators.push_back(score_of(s));
+      score_row = s.step();
+    }
+    visit(rec);
+  }
+}
+
+std::size_t ResultsStore::score_count() const {
+  Statement s(db_, "SELECT count(*) FROM scores");
+  s.step();
+  return static_cast<std::size_t>(s.integer(0));
+}
+
 std::vector<StoredRun> ResultsStore::runs() const {
   std::vector<StoredRun> out;
-  Statement r(db_,
-              "SELECT runs.run_key, flight, sample, fault_case, parameters, seed, ok, error, "
-              "coalesce(timing.cpu_s, 0), coalesce(histories.csv, '') FROM runs "
-              "LEFT JOIN timing ON timing.run_key = runs.run_key "
-              "LEFT JOIN histories ON histories.run_key = runs.run_key ORDER BY runs.run_key");
-  while (r.step()) {
-    StoredRun rec;
-    rec.run_key = r.text(0);
-    rec.flight = r.text(1);
-    rec.sample = r.text(2);
-    rec.fault_case = r.text(3);
-    rec.parameters_json = r.text(4);
-    rec.seed = std::stoull(r.text(5));
-    rec.ok = r.integer(6) != 0;
-    rec.error = r.text(7);
-    rec.cpu_s = r.real(8);
-    rec.history_csv = r.text(9);
-    out.push_back(std::move(rec));
-  }
-  Statement s(db_,
-              "SELECT run_key, estimator, detected, missed, late, false_alarm, isolation_ok, dtp, score "
-              "FROM scores ORDER BY run_key, rowid");
-  std::size_t i = 0;
-  while (s.step()) {
-    const std::string key = s.text(0);
-    while (i < out.size() && out[i].run_key < key) ++i;
-    if (i == out.size() || out[i].run_key != key) continue;
-    StoredScore e;
-    e.estimator = s.text(1);
-    e.detected = s.integer(2) != 0;
-    e.missed = s.integer(3) != 0;
-    e.late = s.integer(4) != 0;
-    e.false_alarm = s.integer(5) != 0;
-    e.isolation_ok = s.integer(6) != 0;
-    e.dtp = s.is_null(7) ? std::numeric_limits<double>::quiet_NaN() : s.real(7);
-    e.score_json = s.text(8);
-    out[i].estimators.push_back(std::move(e));
-  }
+  for_each_run([&](const StoredRun& r) { out.push_back(r); });
   return out;
 }
 
 std::optional<StoredRun> ResultsStore::run(const std::string& run_key) const {
-  for (auto& r : runs()) {
-    if (r.run_key == run_key) return r;
-  }
-  return std::nullopt;
+  Statement r(db_, run_query(true, " WHERE runs.run_key = ?1"));
+  r.bind(1, run_key);
+  if (!r.step()) return std::nullopt;
+  StoredRun rec = run_of(r);
+  Statement s(db_, std::string(kScoreColumns) + " WHERE run_key = ?1 ORDER BY rowid");
+  s.bind(1, run_key);
+  while (s.step()) rec.estimators.push_back(score_of(s));
+  return rec;
 }
 
-}  // namespace fdi
-
-namespace fdi {
-
 std::string ResultsStore::results_digest() const {
+  // campaign_hash of the runs' text, one run at a time (the same FNV-1a over the same bytes).
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  const auto add = [&h](const std::string& text) {
+    for (unsigned char c : text) h = (h ^ c) * 0x100000001B3ULL;
+  };
   std::string text;
-  for (const StoredRun& r : runs()) {
-    text += r.run_key + '\x1f' + r.flight + '\x1f' + r.sample + '\x1f' + r.fault_case + '\x1f' + r.parameters_json +
-            '\x1f' + std::to_string(r.seed) + '\x1f' + (r.ok ? "1" : "0") + '\x1f' + r.error + '\x1f' + r.history_csv;
+  for_each_run([&](const StoredRun& r) {
+    text = r.run_key + '\x1f' + r.flight + '\x1f' + r.sample + '\x1f' + r.fault_case + '\x1f' + r.parameters_json +
+           '\x1f' + std::to_string(r.seed) + '\x1f' + (r.ok ? "1" : "0") + '\x1f' + r.error + '\x1f';
+    add(text);
+    add(r.history_csv);
+    text.clear();
     for (const StoredScore& e : r.estimators) text += '\x1e' + e.estimator + '\x1f' + e.score_json;
     text += '\n';
-  }
-  return campaign_hash(text);
+    add(text);
+  });
+  return fmt::format("{:016x}", h);
 }
 
 }  // namespace fdi

@@ -24,6 +24,14 @@ struct CampaignFaultCase {
   std::vector<std::string> flights;  // names of the flights it runs on (default: all)
 };
 
+// Where the campaign file first names a dispersed parameter: its errors found later (a
+// parameter that cannot act on a flight) point there.
+struct ParameterSite {
+  std::string name;
+  std::string path;  // "dispersions.monte_carlo.draw.mass_kg"
+  int line = 0, column = 0;
+};
+
 struct CampaignSpec {
   std::string file;
   std::string name;
@@ -38,6 +46,7 @@ struct CampaignSpec {
   // every fault case, plus the listed run keys.
   int histories_per_case = 0;
   std::vector<std::string> history_runs;
+  std::vector<ParameterSite> dispersed;  // every dispersed parameter once, in the file's order
 
   // Flight samples per flight (parametric + Monte Carlo; at least 1: the nominal flight).
   std::size_t samples_per_flight() const;

@@ -17,6 +17,8 @@ Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_replay_command(CLI::App& app);
+Command add_tune_command(CLI::App& app);
+Command add_plot_command(CLI::App& app);
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;

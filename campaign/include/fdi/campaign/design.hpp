@@ -45,6 +45,10 @@ struct DesignSample {
   ParameterSet values;  // in a fixed order: points, grid, extremes / the draws' order
 };
 
+// The key of design sample i: parametric "p007", Monte Carlo "mc042" (counted apart).
+std::string parametric_key(std::size_t i);
+std::string monte_carlo_key(std::size_t i);
+
 // Points x grid x extremes, in that nesting order (extremes vary fastest).
 std::vector<DesignSample> expand_parametric(const ParametricDesign& design);
 // Monte Carlo samples. Plain random: sample i from its own stream (adding runs keeps the earlier

@@ -10,8 +10,9 @@
 namespace fdi {
 
 // Decodes `air: {wind_ned_mps, wind_shear_ned_per_m, shear_reference_altitude_m, wind_table,
-// delta_isa_K, baro_correction_m, turbulence: {model: dryden, intensity, seed, span_m,
-// components, omega_max}}`. The turbulence spec is returned, not built: its heading and span are
+// delta_isa_K, baro_correction_m, atmosphere_table: [{altitude_m, delta_isa_K,
+// baro_correction_m}] (instead of the two constants), turbulence: {model: dryden, intensity,
+// seed, span_m, components, omega_max}}`. The turbulence spec is returned, not built: its heading and span are
 // set when the flight is prepared, and a command-line seed may replace its seed.
 void decode_air(MapDecoder air, Environment& env, std::optional<DrydenSpec>& turbulence);
 

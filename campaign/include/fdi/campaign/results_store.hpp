@@ -11,6 +11,7 @@
 // runs already stored. A file is never overwritten silently: creating over an existing database
 // needs `force`, and resuming a database of another campaign (other hash) is refused.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -76,6 +77,11 @@ class ResultsStore {
   void mark_finished(const std::string& end_time_utc);
   std::optional<std::string> finished_at() const;
 
+  // Every run with its scores, in run-key order, handed over one at a time: memory stays flat
+  // however many runs the database holds. Without `histories`, history_csv is left empty (a
+  // history is megabytes; the tables never need one).
+  void for_each_run(const std::function<void(const StoredRun&)>& visit, bool histories = true) const;
+  std::size_t score_count() const;      // stored run x estimator rows
   std::vector<StoredRun> runs() const;  // every run with its scores, in run-key order
   std::optional<StoredRun> run(const std::string& run_key) const;
   const std::string& path() const { return path_; }

@@ -40,6 +40,11 @@ RunTable shard_of(const RunTable& table, int k, int n);
 // column per dispersed parameter (empty where a sample does not set it).
 void write_run_table_csv(const CampaignSpec& spec, const RunTable& table, std::ostream& out);
 
+// The runs whose time history is kept: the first `histories_per_case` runs of each fault case in
+// the order of the whole campaign's table (so that a shard keeps the same ones), and the listed
+// ones. Computed from the spec, without building the table.
+std::vector<std::string> history_run_keys(const CampaignSpec& spec);
+
 // Named random streams of a flight sample.
 std::uint64_t stream_seed(const FlightSample& s, const std::string& stream);
 

@@ -154,6 +154,7 @@ class Autopilot final : public CommandSource {
   std::vector<PathSegment> path_;
   std::vector<SpeedSchedule> schedules_;
   AtmosphereOffsets air_;  // the schedules' CAS and Mach as TAS, in the flight's atmosphere
+  AtmosphereProfile air_profile_;  // ... with its offsets by altitude
   WindProfile wind_;       // the mean wind: the holds act on the motion relative to it
   std::vector<Manoeuvre> manoeuvres_;
   ActuatorParams elevator_, aileron_, rudder_;

@@ -23,6 +23,10 @@ struct EngineParams {
 
 // Steady thrust for a throttle (clamped to its limits) at a density.
 double thrust_command(double throttle, double rho_kgpm3, const EngineParams& p);
+// The same in two parts: the density lapse (rho/rho0)^n, then the thrust at that lapse, so that a
+// right-hand side evaluates the pow once for engines alike (same numbers as thrust_command).
+double density_lapse(double rho_kgpm3, const EngineParams& p);
+double thrust_command_at_lapse(double throttle, double lapse, const EngineParams& p);
 double thrust_rate(double thrust_N, double command_N, const EngineParams& p);
 
 }  // namespace fdi

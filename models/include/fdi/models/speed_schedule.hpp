@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fdi/models/atmosphere.hpp"
+#include "fdi/models/atmosphere_profile.hpp"
 
 namespace fdi {
 
@@ -46,5 +47,8 @@ struct ScheduledSpeed {
 };
 bool scheduled_tas(const SpeedSchedule& s, const AtmosphereOffsets& air, double altitude_m,
                    ScheduledSpeed& out);
+// The same in offsets that vary with altitude (AtmosphereProfile, added to `air`).
+bool scheduled_tas(const SpeedSchedule& s, const AtmosphereOffsets& air,
+                   const AtmosphereProfile& profile, double altitude_m, ScheduledSpeed& out);
 
 }  // namespace fdi

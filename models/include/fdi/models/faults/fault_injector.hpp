@@ -29,6 +29,10 @@ class FaultInjector {
   // The faulty value of a new sample of `signal` taken at t (in time order for each signal).
   // `valid` is cleared for a lost sample; the returned value is then NaN.
   double apply(int signal, double t, double value, bool* valid);
+  // The faults acting on `signal`, in the fault case's order, magnitudes in SI: what apply() uses
+  // (campaign dispersions of fault parameters are read back from it in their tests).
+  int fault_count(int signal) const { return first_lane_[signal + 1] - first_lane_[signal]; }
+  const FaultSpec& fault(int signal, int k) const { return lanes_[first_lane_[signal] + k].fault; }
 
  private:
   // One fault on one sensor.

@@ -38,6 +38,9 @@ class SensorSuite {
   const MeasurementFrame& frame() const { return frame_; }
   const Mat3& iru_misalignment() const { return c_case_body_; }
   const ChannelPipeline& pipeline(int signal) const { return pipeline_[signal]; }
+  // What the suite was built from (campaign dispersions are read back from it in their tests).
+  const SensorSuiteSpec& spec() const { return spec_; }
+  const FaultInjector& faults() const { return faults_; }
 
  private:
   // Runs signal `s`'s pipeline on a new sample.

@@ -1,0 +1,172 @@
+#pragma once
+// The FDI logic of seed 001's air-data AEKF (section 3, Fig. 3): EKF-based detection on b_CL
+// (threshold J_CL, slope indicator I_SL), residual-based isolation (eqs. 9-10, Table 1),
+// signal-based isolation (I_PT, I_PS, Tt against the engine Tt), and the reconfiguration it
+// orders (which probes the filter may use). The filter (airdata_aekf.hpp) fills AirdataFdiInputs
+// once per step and applies the AirdataFdiDecision it gets back at the next step.
+//
+// INTERFACE CONTRACT between the filter and the FDI logic: fields may be added; none is renamed
+// or removed without changing both sides.
+#include <array>
+
+#include "fdi/estimators/airdata_fdi_params.hpp"
+#include "fdi/estimators/airdata_fdi_quantity.hpp"
+#include "fdi/estimators/airdata_fdi_reconfiguration.hpp"
+#include "fdi/estimators/debounce.hpp"
+#include "fdi/estimators/estimator.hpp"  // kNaN
+#include "fdi/estimators/high_pass_filter.hpp"
+#include "fdi/estimators/median3_filter.hpp"
+#include "fdi/estimators/pseudo_derivative.hpp"
+#include "fdi/models/sensors/first_order_lag.hpp"
+
+namespace fdi {
+
+// AirdataQuantity, kAirdataQuantityCount, kAirdataProbeCount: airdata_fdi_quantity.hpp.
+
+// What the filter knows at one step, handed to the FDI logic.
+struct AirdataFdiInputs {
+  double t = 0.0;
+
+  // Probe measurements [quantity][probe] in SI (rad, Pa, Pa, K); `fresh` when a new sample
+  // arrived at this step, `valid` when the unit itself declares it usable.
+  std::array<std::array<double, kAirdataProbeCount>, kAirdataQuantityCount> probe{};
+  std::array<std::array<bool, kAirdataProbeCount>, kAirdataQuantityCount> fresh{};
+  std::array<std::array<bool, kAirdataProbeCount>, kAirdataQuantityCount> valid{};
+
+  // The filter's predicted value of each quantity and its standard deviation (prediction
+  // uncertainty plus the probe's own noise): the reference the probes are compared with when
+  // choosing which of a quantity's probes are faulty (seed 001 section 4).
+  std::array<double, kAirdataQuantityCount> predicted{};
+  std::array<double, kAirdataQuantityCount> predicted_sigma{};
+
+  // Engine pseudo-measurements (seed 001 section 2): static pressure, Mach, total temperature.
+  double eng_ps_Pa = kNaN, eng_mach = kNaN, eng_tt_K = kNaN;
+  bool eng_fresh = false;
+
+  // Trusted inertial / GPS data (Z of eq. (1)).
+  double nz = kNaN;               // vertical load factor (body, positive up), -
+  double nx = kNaN;               // longitudinal load factor, -
+  double ground_speed_mps = kNaN; // |V_g|
+  double vgz_mps = kNaN;          // vertical ground speed, positive up
+  double z_g_m = kNaN;            // geopotential altitude
+
+  // For eq. (9.3): 2 m g / (gamma S) of the estimator's nominal aircraft, and C_L of the
+  // estimator's own lift model at the consolidated measured alpha (and the filter's Mach).
+  double lift_scale_Pa = kNaN;   // 2 m g / (gamma S)
+  double cl_at_measured_alpha = kNaN;
+
+  // The filter's states the indicators use.
+  double b_cl = kNaN;          // b_CL estimate
+  double b_cl_sigma = kNaN;    // its standard deviation
+  double delta_isa_K = kNaN;   // dISA estimate
+  double z_c_m = kNaN;         // z_C estimate
+  double mach = kNaN;          // the filter's Mach, eq. (7)
+  int configuration = 0;       // aerodynamic configuration (0: clean; >0: high-lift), for J_CL
+};
+
+// What the FDI logic decides at one step.
+struct AirdataFdiDecision {
+  // A probe the filter must not use (isolated as faulty, or not yet re-admitted).
+  std::array<std::array<bool, kAirdataProbeCount>, kAirdataQuantityCount> excluded{};
+  // Every probe of the quantity is excluded: the filter uses the engine pseudo-measurement.
+  std::array<bool, kAirdataQuantityCount> use_engine{};
+  // A fault is detected but not identified (slow drift: I_SL = 1); nothing excluded for it.
+  bool unidentified_fault = false;
+  // FDI suspended while the filter reconverges after a reconfiguration (seed 001: < 5 s).
+  bool suspended = false;
+  // Freeze b_CL's estimation (seed 001 section 4: "b_CL is no longer estimated" while the Pt
+  // probes are all rejected): the filter skips the n_z update.
+  bool freeze_b_cl = false;
+
+  // The indicators, for output and plots (seed 001 Figs. 11-13).
+  double j_cl = kNaN;         // the adaptive threshold on |b_CL|
+  bool detected = false;      // |b_CL| > J_CL (after debounce)
+  bool i_sl = false, i_pt = false, i_ps = false, i_tt = false;
+  double mach_hf = kNaN;      // high-passed Mach (I_PT's signal)
+  double mach_hf_threshold = kNaN;
+  double zp_minus_zg_hf_m = kNaN;  // high-passed z_P - z_G (I_PS's signal)
+  double zp_minus_zg_hf_threshold_m = kNaN;
+  double eps_pt = kNaN, eps_pl = kNaN, eps_tl = kNaN;  // eq. (10)
+
+  // Per probe: its comparison score against the prediction (|x - predicted| / sigma) and the
+  // score above which it is judged faulty once its quantity is isolated. Published in the
+  // estimator's SensorStatus records.
+  std::array<std::array<double, kAirdataProbeCount>, kAirdataQuantityCount> probe_score{};
+  std::array<std::array<double, kAirdataProbeCount>, kAirdataQuantityCount> probe_threshold{};
+
+  // Added by the FDI side (for output, plots and the scenario's report).
+  double b_cl_slope = kNaN;        // pseudo-derivative of b_CL, 1/s
+  double j_sl = kNaN;              // I_SL's slope threshold, 1/s
+  double j_pt = kNaN, j_pl = kNaN, j_tl = kNaN;  // thresholds of eq. (10)'s residuals
+  double mach_p = kNaN;            // Mach of eq. (9.1) from the consolidated Pt, Ps
+  AirdataTable1Row table1 = AirdataTable1Row::none;  // Table 1's row for the confirmed exceedances
+  double tt_minus_engine_K = kNaN; // low-passed consolidated Tt minus the engine's Tt
+  double tt_threshold_K = kNaN;
+  // The scheme's verdict at this step (none on most steps), and when each quantity was last
+  // isolated (NaN: never); the first detection of the run.
+  AirdataFdiVerdict verdict = AirdataFdiVerdict::none;
+  std::array<double, kAirdataQuantityCount> t_isolated{kNaN, kNaN, kNaN, kNaN};
+  double t_first_detection = kNaN;
+  // b_CL and dISA at the last healthy step (no detection, not suspended): the values section 3.2
+  // holds for Ts, and the value to hold b_CL at while freeze_b_cl is set (the estimate at the
+  // isolation has been pulled by the fault).
+  double b_cl_healthy = kNaN;
+  double delta_isa_healthy_K = kNaN;
+};
+
+// The FDI logic itself: one instance per run, fed once per filter step. Allocation-free.
+//
+// Per step: each probe's score against the prediction; the consolidated value of each quantity
+// (median of the probes in use, the prediction when none is left); the indicators (J_CL and the
+// b_CL detection, I_SL, I_PT, I_PS, Tt against the engine, eqs. 9-10 and Table 1); the decision
+// scheme (airdata_fdi_scheme.hpp); the reconfiguration (airdata_fdi_reconfiguration.hpp). The
+// high-passes and the Tt comparison run on fresh samples only, each behind a 3-sample median that
+// removes single-sample spikes; the debounces in time.
+class AirdataFdi {
+ public:
+  explicit AirdataFdi(const AirdataFdiParams& p = {});
+
+  // Back to the state of a new run: nothing excluded, every filter and debounce cleared.
+  void reset();
+  // One step (times strictly increasing); the decision stays valid until the next call.
+  const AirdataFdiDecision& step(const AirdataFdiInputs& in);
+
+  const AirdataFdiParams& params() const { return params_; }
+  const AirdataFdiDecision& decision() const { return decision_; }
+
+ private:
+  void update_slope_indicator(double t, const AirdataFdiInputs& in, bool b_cl_frozen);
+  void restart_signal_indicators();
+
+  AirdataFdiParams params_;
+  AirdataFdiDecision decision_{};
+
+  // Each sampled indicator's signal goes through a 3-sample median (single-sample spikes) first.
+  Median3Filter mach_median_, zp_minus_zg_median_, tt_difference_median_;
+  HighPassFilter mach_hp_, ground_speed_hp_, zp_minus_zg_hp_;
+  PseudoDerivative b_cl_slope_;
+  FirstOrderLag tt_difference_lag_{};
+  bool tt_difference_started_ = false;
+  double tt_difference_t_ = 0.0;
+
+  Debounce detection_, i_pt_, i_ps_, i_tt_;
+  Debounce residual_pt_, residual_pl_, residual_tl_;
+  // Raw conditions of the sampled indicators, held between their fresh samples.
+  bool raw_pt_ = false, raw_ps_ = false, raw_tt_ = false;
+  bool raw_eps_pt_ = false, raw_eps_pl_ = false, raw_eps_tl_ = false;
+
+  double t_fast_slope_ = kNaN;  // last time b_CL's slope towards larger |b_CL| exceeded J_SL
+  bool slow_detection_ = false;
+  bool was_detected_ = false;
+
+  AirdataFdiSchemeState scheme_{};
+  AirdataFdiReconfiguration reconfiguration_;
+  // Per quantity, as of its latest sample: which probes are usable, the consolidated value.
+  AirdataProbeFlags usable_{};
+  std::array<double, kAirdataQuantityCount> value_{};
+  bool started_ = false;
+  double t_start_ = 0.0;  // the first step's time (start suspension)
+  bool probes_changed_ = false;  // at the previous step
+};
+
+}  // namespace fdi

@@ -1,0 +1,273 @@
+// `fdibench run`, interrupted as users interrupt it, and `fdibench replay`, end to end:
+//  - SIGKILL after some batches were committed: --resume completes the campaign with the results
+//    digest of a run never interrupted;
+//  - SIGINT: the finished runs are committed, the exit code is 1, and --resume completes it;
+//  - replay reruns one run exactly: its CSV is the stored history byte for byte, and the scores
+//    and flags it shows are the stored ones.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "fdi/campaign/results_store.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fdi::test::CliResult;
+
+constexpr int kSamples = 60;  // x 2 fault cases = 120 runs: batches of 32 commit at 32, 64, 96
+
+class CampaignCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("fdibench-campaign-cli-" + std::string(info->name()) + "-" +
+                                        std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // Short cruises (10 s, no turbulence), so that a campaign of 120 runs takes seconds.
+    std::ofstream(dir_ / "short.yaml") << "aircraft: " << fdi::test::source_path("scenarios/aircraft/b747.yaml") << "\n"
+                                       << "initial: {altitude_ft: 35000, mach: 0.8, heading_deg: 90, trim: level}\n"
+                                       << "duration_s: 10\nrate_hz: 100\n"
+                                       << "autopilot: {altitude_hold: true, speed_hold: true, heading_hold: true}\n";
+    std::ofstream(dir_ / "estimators.yaml") << "estimators:\n  - {type: kinematic_aekf, name: aekf}\n"
+                                            << "  - {type: triplex_voter, name: voter}\n";
+    std::ofstream(dir_ / "fault.yaml") << "name: runaway\nmax_detection_time_s: 4\nfaults:\n"
+                                       << "  - {channel: alpha, sensors: [1, 2], type: runaway, rate_deg_per_s: 3, onset_s: 5}\n";
+    campaign_ = (dir_ / "c.yaml").string();
+    std::ofstream(campaign_) << "seed: 11\nflights: [{name: cruise, file: short.yaml}]\n"
+                             << "sensors: " << fdi::test::source_path("scenarios/sensors/default.yaml") << "\n"
+                             << "estimators: estimators.yaml\n"
+                             << "dispersions:\n  monte_carlo:\n    runs: " << kSamples << "\n"
+                             << "    draw: {mass_kg: {uniform: [260000, 320000]}, alpha_noise_scale: {uniform: [0.5, 2]}}\n"
+                             << "fault_cases: [{file: fault.yaml, name: runaway}, {name: fault-free}]\n"
+                             << "histories: {per_fault_case: 1}\n";
+  }
+  void TearDown() override {
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
+  }
+
+  CliResult run(const std::vector<std::string>& args) { return fdi::test::run_fdibench(args, dir_ / "stderr.txt"); }
+
+  // Starts `fdibench ARGS` in the background (stdout and stderr to files); returns its pid.
+  pid_t start(const std::vector<std::string>& args) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      const int out = ::open((dir_ / "bg.out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int err = ::open((dir_ / "bg.err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(out, 1);
+      ::dup2(err, 2);
+      std::vector<std::string> argv_s{fdi::test::fdibench_binary()};
+      argv_s.insert(argv_s.end(), args.begin(), args.end());
+      std::vector<char*> argv;
+      for (auto& a : argv_s) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    return pid;
+  }
+
+  // Runs stored in `db` (0 while it is being created).
+  static std::size_t stored(const std::string& db) {
+    try {
+      const fdi::ResultsStore s(db, fdi::ResultsStore::Mode::read);
+      return s.stored_run_keys().size();
+    } catch (const std::exception&) {
+      return 0;
+    }
+  }
+
+  // Waits until a batch is committed in `db` (the process still running), then sends `signal`.
+  // Returns the runs stored when it was sent; 0 if the process ended first.
+  static std::size_t signal_after_first_batch(pid_t pid, const std::string& db, int signal) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (::waitpid(pid, nullptr, WNOHANG) == pid) return 0;
+      if (const std::size_t n = stored(db); n > 0) {
+        ::kill(pid, signal);
+        return n;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ::kill(pid, SIGKILL);
+    return 0;
+  }
+
+  std::string digest(const std::string& db) const {
+    return fdi::ResultsStore(db, fdi::ResultsStore::Mode::read).results_digest();
+  }
+
+  // The digest of the campaign run without interruption.
+  std::string reference() {
+    const std::string db = (dir_ / "reference.db").string();
+    const CliResult r = run({"run", campaign_, "--db", db, "--threads", "1", "--quiet"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(stored(db), 2u * kSamples);
+    return digest(db);
+  }
+
+  fs::path dir_;
+  std::string campaign_;
+};
+
+TEST_F(CampaignCli, KilledThenResumedGivesTheResultsOfAnUninterruptedRun) {
+  const std::string db = (dir_ / "killed.db").string();
+  const pid_t pid = start({"run", campaign_, "--db", db, "--threads", "2", "--quiet"});
+  ASSERT_GT(pid, 0);
+  const std::size_t when_killed = signal_after_first_batch(pid, db, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_GT(when_killed, 0u) << "the campaign ended before a batch was seen committed";
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  // Whole batches only: a batch is one transaction.
+  const std::size_t kept = stored(db);
+  EXPECT_GE(kept, when_killed);
+  EXPECT_LT(kept, 2u * kSamples);
+  // Without --resume the database is refused, never overwritten.
+  const CliResult refused = run({"run", campaign_, "--db", db, "--quiet"});
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_EQ(stored(db), kept);
+  const CliResult resumed = run({"run", campaign_, "--db", db, "--resume", "--threads", "2", "--quiet"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find(fmt::format("done: {} runs ({} now, 0 failed)", 2 * kSamples, 2 * kSamples - kept)),
+            std::string::npos)
+      << resumed.err;
+  EXPECT_EQ(digest(db), reference());
+}
+
+TEST_F(CampaignCli, InterruptedCommitsTheFinishedRunsAndExitsWithOne) {
+  const std::string db = (dir_ / "interrupted.db").string();
+  const pid_t pid = start({"run", campaign_, "--db", db, "--threads", "2", "--quiet"});
+  ASSERT_GT(pid, 0);
+  ASSERT_GT(signal_after_first_batch(pid, db, SIGINT), 0u) << "the campaign ended before a batch was seen committed";
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  // Every run finished before it stopped is stored: the count it prints is the database's.
+  const std::size_t kept = stored(db);
+  EXPECT_LT(kept, 2u * kSamples);
+  const std::string err = fdi::test::file_text(dir_ / "bg.err");
+  EXPECT_NE(err.find(fmt::format("interrupted: {} of {} runs stored in {}; complete them with --resume", kept,
+                                 2 * kSamples, db)),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(fdi::test::file_text(dir_ / "bg.out"), "");  // no table for an unfinished campaign
+  const CliResult resumed = run({"run", campaign_, "--db", db, "--resume", "--quiet"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(digest(db), reference());
+}
+
+// Reads a CSV of numbers (nan for an empty cell) with its header.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+};
+Csv parse_csv(const std::string& text) {
+  Csv c;
+  std::istringstream in(text);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream h(line);
+  while (std::getline(h, cell, ',')) c.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream r(line);
+    while (std::getline(r, cell, ',')) row.push_back(cell.empty() ? std::nan("") : std::stod(cell));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+// The score JSON writes NaN and infinities as "nan", "inf", "-inf".
+double json_number(const nlohmann::json& j) { return j.is_string() ? std::stod(j.get<std::string>()) : j.get<double>(); }
+
+TEST_F(CampaignCli, ReplayRerunsARunExactly) {
+  const std::string db = (dir_ / "r.db").string();
+  ASSERT_EQ(run({"run", campaign_, "--db", db, "--quiet"}).exit_code, 0);
+  const fdi::ResultsStore store(db, fdi::ResultsStore::Mode::read);
+  // A run whose history is stored (the first of its fault case), and one whose history is not.
+  const auto with_history = store.run("cruise/mc000/runaway"), without = store.run("cruise/mc007/runaway");
+  ASSERT_TRUE(with_history && without);
+  ASSERT_FALSE(with_history->history_csv.empty());
+  ASSERT_TRUE(without->history_csv.empty());
+
+  const fs::path a = dir_ / "a.csv", b = dir_ / "out" / "b.csv";
+  CliResult r = run({"replay", db, with_history->run_key, "--out", a.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("the replayed scores and history equal the stored ones"), std::string::npos) << r.err;
+  EXPECT_EQ(fdi::test::file_text(a), with_history->history_csv);
+
+  r = run({"replay", db, without->run_key, "--out", b.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("the replayed scores equal the stored ones"), std::string::npos) << r.err;
+  const Csv h = parse_csv(fdi::test::file_text(b));
+  ASSERT_GT(h.rows.size(), 900u);
+  // Truth, frames and every estimator's outputs.
+  for (const char* c : {"t", "truth_V_tas", "truth_alpha", "truth_beta", "vtas_1", "alpha_2", "beta_3"})
+    EXPECT_GE(h.column(c), 0) << c;
+  for (const auto& e : without->estimators)
+    for (const char* c : {".V_tas_hat", ".alpha_hat", ".score_alpha_1", ".flag_alpha_1", ".score_beta_3", ".flag_V_tas_2"})
+      EXPECT_GE(h.column(e.estimator + c), 0) << e.estimator << c;
+  // Its scores and flags are the stored ones, bit for bit: per monitored vane, the first flag is
+  // at the stored t_first_flag_s and the largest score while it is healthy (before its onset) is
+  // the stored healthy maximum (for an estimator that confirms on one sample, whose confirmed
+  // score is its score: the AEKF).
+  int checked = 0;
+  for (const auto& e : without->estimators) {
+    SCOPED_TRACE(e.estimator);
+    const auto score = nlohmann::json::parse(e.score_json);
+    const bool one_sample = score.at("confirm_samples") == 1;
+    for (const auto& trace : score.at("sensors")) {
+      const int signal = trace.at("signal").get<int>();
+      if (signal < 0 || signal >= 3) continue;  // alpha_1..3 (Signal order)
+      const std::string n = std::to_string(signal + 1);
+      const int flag = h.column(e.estimator + ".flag_alpha_" + n), s = h.column(e.estimator + ".score_alpha_" + n);
+      const double onset = json_number(trace.at("onset_s"));  // NaN: healthy all along
+      double first_flag = std::nan(""), max_healthy = -INFINITY;
+      for (const auto& row : h.rows) {
+        if (std::isnan(first_flag) && row[flag] == 1) first_flag = row[0];
+        if (!(row[0] >= onset) && !std::isnan(row[s])) max_healthy = std::max(max_healthy, row[s]);
+      }
+      const double stored_flag = json_number(trace.at("t_first_flag_s"));
+      if (std::isnan(stored_flag)) {
+        EXPECT_TRUE(std::isnan(first_flag)) << "alpha_" << n;
+      } else {
+        EXPECT_EQ(first_flag, stored_flag) << "alpha_" << n;
+      }
+      if (one_sample) {
+        EXPECT_EQ(max_healthy, json_number(trace.at("max_healthy_score"))) << "alpha_" << n;
+      }
+      checked += one_sample;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 6);  // flags of 3 vanes x 2 estimators, maxima of the AEKF's 3
+  // The runaway on vanes 1 and 2 was flagged by the AEKF, as stored.
+  EXPECT_TRUE(without->estimators[0].detected);
+
+  r = run({"replay", db, "cruise/mc999/runaway", "--out", a.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no run 'cruise/mc999/runaway' in this campaign"), std::string::npos) << r.err;
+}
+
+}  // namespace

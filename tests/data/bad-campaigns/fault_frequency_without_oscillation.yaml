@@ -1,0 +1,12 @@
+seed: 20140601
+flights:
+  - {name: cruise, file: ../../../scenarios/flights/cruise.yaml}
+sensors: ../../../scenarios/sensors/default.yaml
+estimators: ../../../scenarios/estimators/default.yaml
+dispersions:
+  monte_carlo:
+    runs: 4
+    draw: {fault.frequency_hz: {uniform: [0.5, 2]}}
+fault_cases:
+  - {file: ../../../scenarios/faults/seed-000-case-3.yaml}
+  - {name: fault-free}

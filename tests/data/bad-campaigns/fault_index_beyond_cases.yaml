@@ -1,0 +1,11 @@
+seed: 20140601
+flights:
+  - {name: cruise, file: ../../../scenarios/flights/cruise.yaml}
+sensors: ../../../scenarios/sensors/default.yaml
+estimators: ../../../scenarios/estimators/default.yaml
+dispersions:
+  parametric:
+    grid: {fault2.onset_s: [20, 40]}
+fault_cases:
+  - {file: ../../../scenarios/faults/seed-000-case-3.yaml}
+  - {name: fault-free}

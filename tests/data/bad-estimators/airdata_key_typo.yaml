@@ -1,0 +1,3 @@
+estimators:
+  - type: airdata_aekf
+    b_cl_tua_s: 5

@@ -1,0 +1,3 @@
+estimators:
+  - type: airdata_aekf
+    turbulence: strong

@@ -1,0 +1,8 @@
+# Bad flight: a row of the atmosphere table with a misspelt key.
+aircraft: ../../../scenarios/aircraft/rcam.yaml
+initial: {altitude_m: 600, tas_mps: 80}
+air:
+  atmosphere_table:
+    - {altitude_m: 0, delta_isa_K: -36, baro_correction_m: 500}
+    - {altitude_m: 3000, delta_isa_K: -42, baro_corection_m: 900}
+duration_s: 120
