@@ -4,8 +4,8 @@
 //    thread, into a new results database; beside it the same runs written by hand (trim,
 //    simulate, sensor suite, voter: what every run must compute). The difference per run is what
 //    the framework adds: parameters, build, scoring, JSON, SQLite, the TBB loop (target <= 1 ms).
-//  campaign/parallel_efficiency: tests/data/campaigns/small.yaml (6 samples of the 120 s cruise in
-//    light turbulence x 2 fault cases, the default estimators) on 1 then 2 threads: T1 / (2 T2)
+//  campaign/parallel_efficiency: a real campaign (8 samples of the 120 s cruise in light
+//    turbulence x 2 fault cases, seed 000's three estimators) on 1 then 2 threads: T1 / (2 T2)
 //    (target >= 0.85). Wall time: on a shared machine it measures the machine too.
 //  campaign/peak_rss/N: `fdibench run` of the overhead campaign with N runs as a child process,
 //    its peak RSS from wait4 (target: 10 000 runs within 10 % of 1 000).
@@ -127,8 +127,25 @@ void BM_overhead_per_run(benchmark::State& state) {
 BENCHMARK(BM_overhead_per_run)->Name("campaign/overhead_per_run")->Arg(500)->UseManualTime()->Iterations(3)
     ->Unit(benchmark::kMillisecond);
 
+// A real campaign, of its own files: 8 samples of the 120 s cruise in light turbulence (mass and
+// CG drawn) x the slow double runaway and a fault-free case, seed 000's three estimators at their
+// defaults.
+std::string real_campaign() {
+  const fs::path d = scratch();
+  std::ofstream(d / "three.yaml") << "estimators:\n  - {type: kinematic_aekf, name: aekf}\n"
+                                  << "  - {type: ekf_chi2, name: ekf}\n  - {type: triplex_voter, name: voter}\n";
+  const fs::path c = d / "real.yaml";
+  const std::string s = FDI_SOURCE_DIR;
+  std::ofstream(c) << "seed: 2\nflights: [{name: cruise, file: " << s << "/scenarios/flights/cruise.yaml}]\n"
+                   << "sensors: " << s << "/scenarios/sensors/default.yaml\nestimators: three.yaml\n"
+                   << "dispersions: {monte_carlo: {runs: 8, draw: {mass_kg: {uniform: [260000, 320000]}, "
+                   << "xcg_pct_mac: {uniform: [15, 33]}}}}\n"
+                   << "fault_cases: [{file: " << s << "/scenarios/faults/seed-000-case-3.yaml}, {name: fault-free}]\n";
+  return c.string();
+}
+
 void BM_parallel_efficiency(benchmark::State& state) {
-  const fdi::LoadedCampaign c = fdi::load_campaign(std::string(FDI_SOURCE_DIR) + "/tests/data/campaigns/small.yaml");
+  const fdi::LoadedCampaign c = fdi::load_campaign(real_campaign());
   const fdi::RunTable t = fdi::build_run_table(c.spec);
   double t1 = 0, t2 = 0;
   for (auto _ : state) {

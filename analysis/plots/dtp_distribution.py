@@ -9,8 +9,10 @@ estimator), as `fdibench plot dtp DB` exports it from a results database (docs/a
 import argparse
 import math
 import os
+import sys
 
-import plot_common as pc
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+import plot_common as pc  # noqa: E402
 
 
 def parse_args():

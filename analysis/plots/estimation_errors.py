@@ -7,7 +7,8 @@ configurations shaded along the Mach axis.
 Input: the JSON of `fdibench report DB --estimation-errors LAMBDA_CAS_KT LAMBDA_ALPHA_DEG --format
 json` ({lambda_cas_kt, lambda_alpha_deg, mach_bin_width, rows: [{flight, mach_low, mach_high,
 estimator, cas_normalised, alpha_normalised, ...}]}). Each row is drawn at the centre of its Mach
-bin; rows without a Mach bin or without the quantity (null) are left out of that panel.
+bin (the largest over the fault cases of a bin, with --by-fault-case); rows without a Mach bin or
+without the quantity (null) are left out of that panel.
 
 The configuration bands default to the b747 model's (scenarios/aircraft/b747.yaml): its
 aerodynamics are the flaps-20 data up to M 0.249, blended with Mach into the clean data up to
@@ -64,14 +65,19 @@ def read_table(path):
 
 
 def series(rows, key):
-    """{(flight, estimator): ([mach], [value])} over the rows with a Mach bin and a value."""
-    out = {}
+    """{(flight, estimator): ([mach], [value])} over the rows with a Mach bin and a value; the
+    largest over the fault cases of a bin when the table has one row per fault case."""
+    best = {}
     for r in rows:
         if r["mach_low"] is None or r[key] is None:
             continue
-        xs, ys = out.setdefault((r["flight"], r["estimator"]), ([], []))
-        xs.append(0.5 * (r["mach_low"] + r["mach_high"]))
-        ys.append(r[key])
+        k = (r["flight"], r["estimator"], 0.5 * (r["mach_low"] + r["mach_high"]))
+        best[k] = max(best.get(k, r[key]), r[key])
+    out = {}
+    for (flight, est, mach), value in sorted(best.items()):
+        xs, ys = out.setdefault((flight, est), ([], []))
+        xs.append(mach)
+        ys.append(value)
     return out
 
 

@@ -75,8 +75,9 @@ def save(fig, out):
     folder = os.path.dirname(out)
     if folder:
         os.makedirs(folder, exist_ok=True)
-    # The figures lay themselves out (layout="constrained"): one draw, no second "tight" pass.
-    fig.savefig(out, dpi=120)
+    # A figure with a layout engine (layout="constrained") is laid out in the one draw; the others
+    # get the "tight" bounding box, a second draw.
+    fig.savefig(out, dpi=120, bbox_inches=None if fig.get_layout_engine() else "tight")
     print(f"wrote {out}")
 
 

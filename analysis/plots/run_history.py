@@ -16,8 +16,10 @@ Angles are plotted in degrees, speeds in m/s, time in s (the paper normalises bo
 import argparse
 import math
 import os
+import sys
 
-import plot_common as pc
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+import plot_common as pc  # noqa: E402
 
 SENSOR_PREFIX = {"alpha": "alpha", "beta": "beta", "V_tas": "vtas"}
 UNIT = {"alpha": ("deg", 180.0 / math.pi), "beta": ("deg", 180.0 / math.pi), "V_tas": ("m/s", 1.0)}

@@ -9,8 +9,10 @@ Input: the JSON of `fdibench tune DB --format json` (fdibench plot tuning DB com
 import argparse
 import json
 import os
+import sys
 
-import plot_common as pc
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+import plot_common as pc  # noqa: E402
 
 
 def parse_args():

@@ -57,7 +57,7 @@ bool EstimationTableParams::is_valid(std::string* why) const {
 
 std::vector<EstimationRow> estimation_table(std::span<const EstimationRecord> records,
                                             const EstimationTableParams& p) {
-  std::vector<std::string> flights, estimators;  // in order of first appearance
+  std::vector<std::string> flights, cases, estimators;  // in order of first appearance
   auto order = [](std::vector<std::string>& v, const std::string& s) {
     const auto it = std::find(v.begin(), v.end(), s);
     if (it != v.end()) return static_cast<long>(it - v.begin());
@@ -65,24 +65,27 @@ std::vector<EstimationRow> estimation_table(std::span<const EstimationRecord> re
     return static_cast<long>(v.size() - 1);
   };
   struct Keyed {
-    long flight, bin, estimator;
+    long flight, bin, fault_case, estimator;
     EstimationRow row;
   };
   std::vector<Keyed> rows;
   for (const EstimationRecord& r : records) {
     if (is_fault_free_case(r.fault_case)) continue;
     const long f = order(flights, r.flight), e = order(estimators, r.estimator), b = mach_bin(r.mach, p.mach_bin_width);
-    auto it = std::find_if(rows.begin(), rows.end(),
-                           [&](const Keyed& k) { return k.flight == f && k.bin == b && k.estimator == e; });
+    const long c = p.by_fault_case ? order(cases, r.fault_case) : 0;
+    auto it = std::find_if(rows.begin(), rows.end(), [&](const Keyed& k) {
+      return k.flight == f && k.bin == b && k.fault_case == c && k.estimator == e;
+    });
     if (it == rows.end()) {
       EstimationRow row;
       row.flight = r.flight;
       row.estimator = r.estimator;
+      if (p.by_fault_case) row.fault_case = r.fault_case;
       if (b >= 0) {
         row.mach_low = b * p.mach_bin_width;
         row.mach_high = (b + 1) * p.mach_bin_width;
       }
-      rows.push_back({f, b, e, row});
+      rows.push_back({f, b, c, e, row});
       it = rows.end() - 1;
     }
     EstimationRow& row = it->row;
@@ -98,6 +101,7 @@ std::vector<EstimationRow> estimation_table(std::span<const EstimationRecord> re
   std::stable_sort(rows.begin(), rows.end(), [](const Keyed& a, const Keyed& b) {
     if (a.flight != b.flight) return a.flight < b.flight;
     if (a.bin != b.bin) return a.bin < b.bin;
+    if (a.fault_case != b.fault_case) return a.fault_case < b.fault_case;
     return a.estimator < b.estimator;
   });
   std::vector<EstimationRow> out;
@@ -115,12 +119,15 @@ std::string estimation_table_markdown(std::span<const EstimationRow> rows, const
       "Largest estimation errors after the fault onset, over the fault runs of each row; lambda_CAS = "
       "{} kt, lambda_alpha = {} deg.\n\n",
       format_significant(p.lambda_cas_mps / kKtToMps, 3, "-"), format_significant(p.lambda_alpha_rad * kRadToDeg, 3, "-"));
-  s += "| Flight | Mach | Estimator | Runs | Failed | max \\|dCAS\\| (kt) | / lambda_CAS | max \\|dalpha\\| (deg) "
+  const std::string case_head = p.by_fault_case ? " Fault case |" : "", case_rule = p.by_fault_case ? "---|" : "";
+  s += "| Flight | Mach |" + case_head +
+       " Estimator | Runs | Failed | max \\|dCAS\\| (kt) | / lambda_CAS | max \\|dalpha\\| (deg) "
        "| / lambda_alpha | max \\|dV_TAS\\| (kt) | worst case (CAS) | worst case (alpha) |\n";
-  s += "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
+  s += "|---|---|" + case_rule + "---|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
   constexpr std::string_view kNone = "—";
   for (const EstimationRow& r : rows)
-    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.flight, bin_text(r), r.estimator,
+    s += fmt::format("| {} | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.flight, bin_text(r),
+                     p.by_fault_case ? " " + r.fault_case + " |" : "", r.estimator,
                      r.runs, r.failed, format_fixed(r.cas.max_abs / kKtToMps, 2, kNone),
                      format_fixed(r.cas_normalised, 2, kNone), format_fixed(r.alpha.max_abs * kRadToDeg, 2, kNone),
                      format_fixed(r.alpha_normalised, 2, kNone), format_fixed(r.vtas.max_abs / kKtToMps, 2, kNone),
@@ -136,6 +143,7 @@ std::string estimation_table_json(std::span<const EstimationRow> rows, const Est
         {"flight", r.flight},
         {"mach_low", number_or_null(r.mach_low)},
         {"mach_high", number_or_null(r.mach_high)},
+        {"fault_case", p.by_fault_case ? nlohmann::ordered_json(r.fault_case) : nlohmann::ordered_json(nullptr)},
         {"estimator", r.estimator},
         {"runs", r.runs},
         {"failed", r.failed},

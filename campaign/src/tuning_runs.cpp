@@ -51,7 +51,8 @@ std::vector<EstimatorTuning> tune_store(const ResultsStore& store, const TuneReq
     grid = parse_thresholds(request.thresholds, &why);
     if (!grid) throw TuneError("--thresholds: " + why);
   }
-  const std::vector<StoredRun> runs = store.runs();
+  std::vector<StoredRun> runs;  // without their time histories: megabytes each, never needed here
+  store.for_each_run([&](const StoredRun& r) { runs.push_back(r); }, false);
   const std::vector<std::string> names = stored_estimators(runs);
   std::vector<std::string> requested;  // estimator names as the campaign gives them
   if (request.estimator.empty()) {

@@ -364,7 +364,7 @@ const EstimatorOutput& AirdataAekf::step(const MeasurementFrame& frame) {
 
   update_probes();
   update_beta(frame);
-  if (inputs_.ready() && airborne_ && inputs_.force_fresh())
+  if (airborne_ && inputs_.force_fresh())
     update(h_nz_, inputs_.n_z(), noise_.load_factor_variance(inputs_.f_iru_body()));
   update_engine(frame);
 

@@ -14,15 +14,15 @@ namespace {
 using Index = sunindextype;
 
 inline Index length(N_Vector v) { return NV_LENGTH_S(v); }
-inline realtype* data(N_Vector v) { return NV_DATA_S(v); }
+inline sunrealtype* data(N_Vector v) { return NV_DATA_S(v); }
 
 // z = a x + b y, with the library's special cases (which change the rounding only where they
 // factor a coefficient out: a (x + y), a (x - y)). The in-place forms come first, as there.
-void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
+void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
   const Index n = length(x);
-  const realtype* xd = data(x);
-  const realtype* yd = data(y);
-  realtype* zd = data(z);
+  const sunrealtype* xd = data(x);
+  const sunrealtype* yd = data(y);
+  sunrealtype* zd = data(z);
   if (b == 1.0 && z == y) {  // y += a x
     for (Index i = 0; i < n; ++i) zd[i] = yd[i] + a * xd[i];
     return;
@@ -55,83 +55,83 @@ void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
 }
 
 // z = c x (the library's copy and negation for c = +-1 are the same numbers).
-void scale(realtype c, N_Vector x, N_Vector z) {
+void scale(sunrealtype c, N_Vector x, N_Vector z) {
   const Index n = length(x);
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
+  const sunrealtype* xd = data(x);
+  sunrealtype* zd = data(z);
   for (Index i = 0; i < n; ++i) zd[i] = c * xd[i];
 }
 
-void constant(realtype c, N_Vector z) {
+void constant(sunrealtype c, N_Vector z) {
   const Index n = length(z);
-  realtype* zd = data(z);
+  sunrealtype* zd = data(z);
   for (Index i = 0; i < n; ++i) zd[i] = c;
 }
 
 void product(N_Vector x, N_Vector y, N_Vector z) {
   const Index n = length(x);
-  const realtype *xd = data(x), *yd = data(y);
-  realtype* zd = data(z);
+  const sunrealtype *xd = data(x), *yd = data(y);
+  sunrealtype* zd = data(z);
   for (Index i = 0; i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
 void quotient(N_Vector x, N_Vector y, N_Vector z) {
   const Index n = length(x);
-  const realtype *xd = data(x), *yd = data(y);
-  realtype* zd = data(z);
+  const sunrealtype *xd = data(x), *yd = data(y);
+  sunrealtype* zd = data(z);
   for (Index i = 0; i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 
 void absolute(N_Vector x, N_Vector z) {
   const Index n = length(x);
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
+  const sunrealtype* xd = data(x);
+  sunrealtype* zd = data(z);
   for (Index i = 0; i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 
 void inverse(N_Vector x, N_Vector z) {
   const Index n = length(x);
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
+  const sunrealtype* xd = data(x);
+  sunrealtype* zd = data(z);
   for (Index i = 0; i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 
-void add_constant(N_Vector x, realtype b, N_Vector z) {
+void add_constant(N_Vector x, sunrealtype b, N_Vector z) {
   const Index n = length(x);
-  const realtype* xd = data(x);
-  realtype* zd = data(z);
+  const sunrealtype* xd = data(x);
+  sunrealtype* zd = data(z);
   for (Index i = 0; i < n; ++i) zd[i] = xd[i] + b;
 }
 
 // Sum of (x_i w_i)^2 in index order (the order fixes the rounding).
-realtype weighted_square_sum(N_Vector x, N_Vector w) {
+sunrealtype weighted_square_sum(N_Vector x, N_Vector w) {
   const Index n = length(x);
-  const realtype *xd = data(x), *wd = data(w);
-  realtype sum = 0.0;
+  const sunrealtype *xd = data(x), *wd = data(w);
+  sunrealtype sum = 0.0;
   for (Index i = 0; i < n; ++i) {
-    const realtype p = xd[i] * wd[i];
+    const sunrealtype p = xd[i] * wd[i];
     sum += p * p;
   }
   return sum;
 }
 
-realtype wrms_norm(N_Vector x, N_Vector w) {
-  return std::sqrt(weighted_square_sum(x, w) / static_cast<realtype>(length(x)));
+sunrealtype wrms_norm(N_Vector x, N_Vector w) {
+  return std::sqrt(weighted_square_sum(x, w) / static_cast<sunrealtype>(length(x)));
 }
 
-realtype max_norm(N_Vector x) {
+sunrealtype max_norm(N_Vector x) {
   const Index n = length(x);
-  const realtype* xd = data(x);
-  realtype m = 0.0;
+  const sunrealtype* xd = data(x);
+  sunrealtype m = 0.0;
   for (Index i = 0; i < n; ++i)
     if (std::abs(xd[i]) > m) m = std::abs(xd[i]);
   return m;
 }
 
-realtype minimum(N_Vector x) {
+sunrealtype minimum(N_Vector x) {
   const Index n = length(x);
-  const realtype* xd = data(x);
-  realtype m = xd[0];
+  const sunrealtype* xd = data(x);
+  sunrealtype m = xd[0];
   for (Index i = 1; i < n; ++i)
     if (xd[i] < m) m = xd[i];
   return m;
@@ -141,21 +141,21 @@ realtype minimum(N_Vector x) {
 // linear_sum in this order (z = c0 X0, then z += c_i X_i), which per element is exactly this.
 // Each element depends on that element alone, so one pass over the elements gives the same
 // numbers even where z is one of the X_i.
-int linear_combination(int nvec, realtype* c, N_Vector* X, N_Vector z) {
+int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   const Index n = length(z);
-  realtype* zd = data(z);
-  const realtype* x0 = data(X[0]);
+  sunrealtype* zd = data(z);
+  const sunrealtype* x0 = data(X[0]);
   for (Index j = 0; j < n; ++j) zd[j] = c[0] * x0[j];
   for (int i = 1; i < nvec; ++i) {
-    const realtype* xi = data(X[i]);
-    const realtype ci = c[i];
+    const sunrealtype* xi = data(X[i]);
+    const sunrealtype ci = c[i];
     for (Index j = 0; j < n; ++j) zd[j] = zd[j] + ci * xi[j];
   }
   return 0;
 }
 
 // Fallback of the library: Z_i = a_i x + Y_i for each i (linear_sum with b = 1).
-int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+int scale_add_multi(int nvec, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   for (int i = 0; i < nvec; ++i) linear_sum(a[i], x, 1.0, Y[i], Z[i]);
   return 0;
 }

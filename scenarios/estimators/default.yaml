@@ -1,4 +1,4 @@
-# The three estimators of the benchmark with their default tuning: every value here is the default
+# The estimators of the benchmark with their default tuning: every value here is the default
 # of its params struct (a test checks that they agree), written out so that a copy of this file is
 # a starting point for tuning. Keys: docs/estimators.md.
 estimators:
@@ -75,4 +75,5 @@ estimators:
     initial_sigma_wind_mps: 3
     initial_sigma_delta_isa_K: 2
     initial_sigma_z_c_m: 50
+    reinflate_on_exclusion: true         # P += initial variances when a probe is newly excluded
     fdi: {enabled: true}                 # false: indicators only, no probe is ever excluded

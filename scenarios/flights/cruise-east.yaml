@@ -10,6 +10,3 @@ air:
 duration_s: 120
 rate_hz: 100
 autopilot: {altitude_hold: true, speed_hold: true, heading_hold: true}
-# rtol 1e-7, as cruise.yaml (which says why). Against RK4 at 1 ms: max |d alpha|
-# 1.2e-9 rad, |d V_TAS| 9.6e-9 m/s (1.4e-10 rad, 1.5e-9 m/s at the default 1e-8).
-integrator: {rtol: 1.0e-7}

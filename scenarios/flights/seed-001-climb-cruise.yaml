@@ -6,11 +6,12 @@
 # level after about 18 min; the same winds and moderate turbulence. Two differences:
 #
 # Length, 2 920 s: the paper's data "span the first 50 minutes of the flight, starting from the
-# take-off", with the take-off at t = 80 s of its record: 3 000 - 80 = 2 920 s after our lift-off
-# (t = 0 here). Its fault sequence needs at least 2 115 - 80 = 2 035 s (the Pt probes healthy
+# take-off", with the take-off at t = 80 s of its record, read as a record of 3 000 s: 3 000 - 80
+# = 2 920 s after our lift-off (t = 0 here; were the 50 minutes counted from the take-off, 80 s
+# more of healthy cruise). Its fault sequence needs at least 2 115 - 80 = 2 035 s (the Pt probes healthy
 # again) and the re-validation around 2 120 - 80 = 2 040 s; the 880 s after it show the filter on
-# healthy probes again, as the paper's record does. The 1 400 s of cruise cost little: level, the
-# integrator takes long steps.
+# healthy probes again, as the paper's record does (the whole flight: 649 000 right-hand-side
+# evaluations, twice the 1 500 s of takeoff-climb.yaml; 21 s wall with its truth CSV).
 #
 # Atmosphere: dISA and z_C vary with altitude (seed 001 Fig. 9 shows them varying along the
 # climb; the paper gives "a dISA around 40 K, a z_C greater than 900 m"). Choices:

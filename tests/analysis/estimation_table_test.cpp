@@ -130,10 +130,34 @@ TEST(EstimationTable, JsonCarriesTheTargetsAndEveryRowWithNullWhereAValueDoesNot
   EXPECT_TRUE(voter.at("cas_worst_case").is_null());
   EXPECT_TRUE(j.at("rows")[4].at("mach_low").is_null());
   for (const auto& row : j.at("rows"))
-    for (const char* key : {"flight", "mach_low", "mach_high", "estimator", "runs", "failed", "max_cas_error_kt",
+    for (const char* key : {"flight", "mach_low", "mach_high", "fault_case", "estimator", "runs", "failed",
+                            "max_cas_error_kt",
                             "cas_normalised", "max_alpha_error_deg", "alpha_normalised", "max_vtas_error_kt",
                             "cas_worst_case", "alpha_worst_case"})
       EXPECT_TRUE(row.contains(key)) << key;
+}
+
+TEST(EstimationTable, ByFaultCaseSplitsEachBinIntoItsFaultCases) {
+  EstimationTableParams p = params();
+  p.by_fault_case = true;
+  const auto rows = estimation_table(sample(), p);
+  // 0.20-0.25: ps-bias (airdata, voter), pt-drift (airdata); 0.25-0.30; 0.80-0.85; its own.
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0].fault_case, "ps-bias");
+  EXPECT_EQ(rows[0].estimator, "airdata");
+  EXPECT_DOUBLE_EQ(rows[0].cas.max_abs, 3.0);
+  EXPECT_EQ(rows[1].fault_case, "ps-bias");
+  EXPECT_EQ(rows[1].estimator, "voter");
+  EXPECT_EQ(rows[2].fault_case, "pt-drift");
+  EXPECT_DOUBLE_EQ(rows[2].cas.max_abs, 7.0);
+  const std::string md = estimation_table_markdown(rows, p);
+  EXPECT_NE(md.find("| Flight | Mach | Fault case | Estimator |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| level | 0.20-0.25 | pt-drift | airdata | 1 | 0 |"), std::string::npos) << md;
+  const auto j = nlohmann::json::parse(estimation_table_json(rows, p));
+  EXPECT_EQ(j.at("rows")[2].at("fault_case"), "pt-drift");
+  // Without it, no fault case.
+  const auto plain = nlohmann::json::parse(estimation_table_json(estimation_table(sample(), params()), params()));
+  EXPECT_TRUE(plain.at("rows")[0].at("fault_case").is_null());
 }
 
 }  // namespace

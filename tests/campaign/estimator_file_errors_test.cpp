@@ -236,6 +236,7 @@ TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
     EXPECT_EQ(a.initial_sigma_wind_mps, d.initial_sigma_wind_mps);
     EXPECT_EQ(a.initial_sigma_delta_isa_K, d.initial_sigma_delta_isa_K);
     EXPECT_EQ(a.initial_sigma_z_c_m, d.initial_sigma_z_c_m);
+    EXPECT_EQ(a.reinflate_on_exclusion, d.reinflate_on_exclusion);
     EXPECT_EQ(a.fdi.enabled, d.fdi.enabled);
   }
   // Every type of the registry is in the file, and each builds on the default sensor suite.

@@ -90,6 +90,16 @@ TEST_F(TuneCli, WithoutOptionsEveryEstimatorIsSweptOnItsOwnGrid) {
   EXPECT_NE(csv.out.find("\nvoter,voter,,1.5,"), std::string::npos) << csv.out;
 }
 
+TEST_F(TuneCli, HelpListsTuneAndPlot) {
+  const CliResult r = run({"--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("\n  tune "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n  plot "), std::string::npos) << r.out;
+  const CliResult kinds = run({"plot"});  // a kind is required
+  EXPECT_EQ(kinds.exit_code, 2);
+  EXPECT_NE(kinds.err.find("A subcommand is required"), std::string::npos) << kinds.err;
+}
+
 TEST_F(TuneCli, BadRequestsAreRefusedWithTheirMessage) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--estimator", "aekff"}, "error: no estimator 'aekff' in " + *db_ + "; did you mean 'aekf'?\n"},

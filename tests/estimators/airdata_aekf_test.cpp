@@ -105,6 +105,10 @@ struct Lane {
   AirdataFdiDecision decision{};
   double exclude_from_s = 1e300;
   bool own_fdi = false;  // true: the estimator's own FDI logic decides (no override)
+  // Offsets on the first frame's probes and GPS velocity: a filter that starts off the truth.
+  double first_tt_K = 0.0, first_ps_Pa = 0.0, first_vn_mps = 0.0;
+  // When every error is back within (0.5 K, 40 m, 2 m/s of horizontal wind) for good (NaN: never).
+  double t_converged_s = std::nan("");
   std::unique_ptr<AirdataAekf> filter{};
   Errors errors{};
   std::vector<double> cas{}, alpha{};  // every output, to compare lanes
@@ -124,13 +128,25 @@ void fly(const FlightSpec& spec, std::vector<Lane>& lanes, double duration_s) {
   test::fly_with_sensors(s, cases, 7, [&](int k, const TruthSample& t, const MeasurementFrame& fr) {
     Lane& l = lanes[static_cast<size_t>(k)];
     if (!started[static_cast<size_t>(k)]) {
-      l.filter->reset(fr);
+      MeasurementFrame first = fr;
+      for (int i = 0; i < kAdiruCount; ++i) {
+        first.value[signal_index(Channel::tt, i)] += l.first_tt_K;
+        first.value[signal_index(Channel::ps, i)] += l.first_ps_Pa;
+      }
+      first.value[signal_index(Channel::gps_vn)] += l.first_vn_mps;
+      l.filter->reset(first);
       started[static_cast<size_t>(k)] = true;
       return;
     }
     if (!l.own_fdi) l.filter->override_decision(t.t >= l.exclude_from_s ? l.decision : AirdataFdiDecision{});
     const EstimatorOutput& out = l.filter->step(fr);
     l.errors.add(*l.filter, out, t, s);
+    const AtmosphereOffsets o = s.environment.atmosphere_at(t.altitude_m);
+    const bool within = std::abs(l.filter->delta_isa_K() - o.delta_isa_K) < 0.5 &&
+                        std::abs(l.filter->z_c_m() - o.baro_correction_m) < 40.0 &&
+                        (l.filter->wind_ned_mps() - t.wind_ned_mps).head<2>().norm() < 2.0;
+    if (!within) l.t_converged_s = std::nan("");
+    else if (std::isnan(l.t_converged_s)) l.t_converged_s = t.t;
     l.cas.push_back(out.estimate(Channel::cas)->value);
     l.alpha.push_back(out.estimate(Channel::alpha)->value);
     l.last = out;
@@ -144,8 +160,16 @@ const FlightSpec& climb() {
 }
 
 TEST(AirdataAekf, ConvergesOnTheTakeOffAndClimb) {
-  std::vector<Lane> lanes(1);
+  std::vector<Lane> lanes(2);
+  // The second starts 10 K, 2 kPa (~170 m of z_C) and 5 m/s of wind away from the first frame's
+  // state: 5, 3.4 and 1.7 initial sigmas.
+  lanes[1] = Lane{.first_tt_K = 10.0, .first_ps_Pa = 2000.0, .first_vn_mps = 5.0};
   fly(climb(), lanes, 300.0);
+  std::printf("[          ] converged for good (0.5 K, 40 m, 2 m/s) at %.2f s from the first frame's state, %.2f s "
+              "from a state 10 K, 2 kPa, 5 m/s off\n", lanes[0].t_converged_s, lanes[1].t_converged_s);
+  EXPECT_LT(lanes[0].t_converged_s, 60.0);
+  EXPECT_LT(lanes[1].t_converged_s, 60.0);
+  EXPECT_LT(lanes[1].errors.cas_max, 2.0);
   const Errors& e = lanes[0].errors;
   e.print("fault-free, 60-300 s");
   EXPECT_LT(e.alpha_rms_deg, 0.15);

@@ -109,7 +109,8 @@ std::string python_with_matplotlib() {
 }
 
 int run_script(const std::string& script, const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {python_with_matplotlib(), find_script(script).string()};
+  // -B: no __pycache__ beside the scripts (the source tree).
+  std::vector<std::string> argv = {python_with_matplotlib(), "-B", find_script(script).string()};
   argv.insert(argv.end(), args.begin(), args.end());
   const auto rc = run_program(argv, false);
   if (!rc) throw PlotError{"cannot start " + argv[0]};

@@ -176,6 +176,7 @@ Command add_report_command(CLI::App& app) {
   struct Opt {
     std::string db, format = "md", out;
     std::vector<double> estimation_lambdas;  // lambda_CAS (kt), lambda_alpha (deg)
+    bool by_fault_case = false;
   };
   auto o = std::make_shared<Opt>();
   CLI::App* sub = app.add_subcommand("report", "Print the detection / DTP / false-alarm tables of a results database");
@@ -188,6 +189,7 @@ Command add_report_command(CLI::App& app) {
                   "fault runs per flight, Mach bin and estimator, over these target errors (seed 001 Figs. 6-7; "
                   "md or json)")
       ->expected(2);
+  sub->add_flag("--by-fault-case", o->by_fault_case, "With --estimation-errors: one row per fault case too");
   sub->footer("Computed from the database only. docs/analysis.md defines every column.");
   return [o]() -> int {
     const ResultsStore store(o->db, ResultsStore::Mode::read);
@@ -196,6 +198,7 @@ Command add_report_command(CLI::App& app) {
       EstimationTableParams p;
       p.lambda_cas_mps = o->estimation_lambdas[0] * kKtToMps;
       p.lambda_alpha_rad = o->estimation_lambdas[1] * kDegToRad;
+      p.by_fault_case = o->by_fault_case;
       std::string why;
       if (!p.is_valid(&why) || (o->format != "md" && o->format != "json")) {
         std::cerr << "error: --estimation-errors: " << (why.empty() ? "the table is written as md or json" : why) << '\n';

@@ -32,6 +32,7 @@ struct EstimationTableParams {
   double lambda_cas_mps = 0.0;    // lambda_CAS, > 0
   double lambda_alpha_rad = 0.0;  // lambda_alpha, > 0
   double mach_bin_width = 0.05;   // bins [k w, (k + 1) w)
+  bool by_fault_case = false;     // one row per fault case too (the figures: the maximum over them)
   bool is_valid(std::string* why) const;
 };
 
@@ -45,6 +46,7 @@ struct EstimationRow {
   std::string flight;
   double mach_low = kNaN, mach_high = kNaN;  // the bin; NaN for runs without a known Mach
   std::string estimator;
+  std::string fault_case;  // by_fault_case only
   int runs = 0;    // fault runs scored
   int failed = 0;
   ChannelMax cas, alpha, vtas;
@@ -52,13 +54,15 @@ struct EstimationRow {
   double alpha_normalised = kNaN;  // alpha.max_abs / lambda_alpha
 };
 
-// Rows ordered by flight (first appearance), Mach bin, then estimator (first appearance).
+// Rows ordered by flight (first appearance), Mach bin, fault case (first appearance; with
+// by_fault_case), then estimator (first appearance).
 std::vector<EstimationRow> estimation_table(std::span<const EstimationRecord> records,
                                             const EstimationTableParams& params);
 
-// Markdown: one line per row, errors in kt and deg to 0.01, normalised values to 0.01. JSON: an
-// object {lambda_cas_kt, lambda_alpha_deg, mach_bin_width, rows: [...]}, each row with flight,
-// mach_low, mach_high, estimator, runs, failed, max_cas_error_kt, cas_normalised,
+// Markdown: one line per row, errors in kt and deg to 0.01, normalised values to 0.01, a fault
+// case column with by_fault_case. JSON: an object {lambda_cas_kt, lambda_alpha_deg,
+// mach_bin_width, rows: [...]}, each row with flight, mach_low, mach_high, fault_case (null
+// without by_fault_case), estimator, runs, failed, max_cas_error_kt, cas_normalised,
 // max_alpha_error_deg, alpha_normalised, max_vtas_error_kt, cas_worst_case, alpha_worst_case
 // (null where a value does not apply). analysis/plots/estimation_errors.py reads the JSON.
 std::string estimation_table_markdown(std::span<const EstimationRow> rows, const EstimationTableParams& params);

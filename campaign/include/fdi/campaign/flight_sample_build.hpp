@@ -17,7 +17,8 @@
 namespace fdi {
 
 // The measurement side of one run.
-struct RunFrames {
+class RunFrames {
+ public:
   std::unique_ptr<SensorSuite> suite;              // truth -> frames; null for recorded frames
   std::unique_ptr<RecordedMeasurements> recorded;  // recorded frames; null otherwise
   std::unique_ptr<FaultInjector> recorded_faults;  // the run's faults on the recorded frames
