@@ -161,11 +161,12 @@ TEST_F(Seed001Cli, EstimationErrorsAreTheLargestStoredAfterOnsetErrorsOverTheTar
   EXPECT_EQ(csv.exit_code, 2);
   EXPECT_EQ(csv.err, "error: --estimation-errors: the table is written as md or json\n");
 
-  // The plot of that JSON: a PNG, when a python3 with matplotlib is there (scripts/install-deps.sh).
+  // The plot of that JSON: a PNG.
   const char* env = std::getenv("FDIBENCH_PYTHON");
   const std::string python = env && *env ? env : "/usr/bin/python3";
-  if (std::system((fdi::test::shell_quote(python) + " -c 'import matplotlib' 2>/dev/null").c_str()) != 0)
-    GTEST_SKIP() << python << " has no matplotlib: the plot script is not run";
+  // Not a skip: make test installs python3-matplotlib, so a missing one is a set-up defect.
+  ASSERT_EQ(std::system((fdi::test::shell_quote(python) + " -c 'import matplotlib' 2>/dev/null").c_str()), 0)
+      << python << " has no matplotlib (scripts/install-deps.sh installs python3-matplotlib)";
   const fs::path png = *dir_ / "estimation.png";
   const std::string cmd = fdi::test::shell_quote(python) + " " +
                           fdi::test::shell_quote(fdi::test::source_path("analysis/plots/estimation_errors.py")) + " " +
