@@ -29,7 +29,7 @@ build: configure
 # Then the figures (scripts/example-figures.sh): one example run per fault case, the DTP
 # distribution and the tuning curves of EXAMPLE_ESTIMATOR, in $(OUT)/NAME-figures/; those newer
 # than the database are kept. EXAMPLE_THRESHOLD is that estimator's T in its estimators file
-# (scenarios/estimators/default.yaml: aekf, threshold 10), drawn with its scores.
+# (scenarios/estimators/seed-000.yaml: aekf at its default threshold, 10), drawn with its scores.
 CAMPAIGN ?= scenarios/campaigns/seed-000-table2.yaml
 FORCE ?= 0
 EXAMPLE_ESTIMATOR ?= aekf

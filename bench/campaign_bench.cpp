@@ -4,9 +4,14 @@
 //    thread, into a new results database; beside it the same runs written by hand (trim,
 //    simulate, sensor suite, voter: what every run must compute). The difference per run is what
 //    the framework adds: parameters, build, scoring, JSON, SQLite, the TBB loop (target <= 1 ms).
-//  campaign/parallel_efficiency: a real campaign (8 samples of the 120 s cruise in light
-//    turbulence x 2 fault cases, seed 000's three estimators) on 1 then 2 threads: T1 / (2 T2)
-//    (target >= 0.85). Wall time: on a shared machine it measures the machine too.
+//  campaign/parallel_efficiency: a real campaign (40 samples of the 120 s cruise in light
+//    turbulence x 2 fault cases, seed 000's three estimators, one history per fault case, as
+//    `make run` keeps) on 1 then 2 threads: T1 / (2 T2) (target >= 0.85). Wall time: on a
+//    shared machine it measures the machine too. Why 40 samples: the serial part of a campaign
+//    is the database's creation, the workers' start, the commits (32 runs each, under the lock)
+//    and the tail, the last sample of one worker while the other has nothing left. A sample is
+//    ~1/N of T1, so with 8 samples (the first version, T1 0.7 s) a 5/3 split instead of 4/4
+//    already costs 0.2 of the efficiency: that measured the tail, not the engine.
 //  campaign/peak_rss/N: `fdibench run` of the overhead campaign with N runs as a child process,
 //    its peak RSS from wait4 (target: 10 000 runs within 10 % of 1 000).
 #include <benchmark/benchmark.h>
@@ -127,9 +132,10 @@ void BM_overhead_per_run(benchmark::State& state) {
 BENCHMARK(BM_overhead_per_run)->Name("campaign/overhead_per_run")->Arg(500)->UseManualTime()->Iterations(3)
     ->Unit(benchmark::kMillisecond);
 
-// A real campaign, of its own files: 8 samples of the 120 s cruise in light turbulence (mass and
+// A real campaign, of its own files: 40 samples of the 120 s cruise in light turbulence (mass and
 // CG drawn) x the slow double runaway and a fault-free case, seed 000's three estimators at their
-// defaults.
+// defaults, the first run of each fault case with its time history (as make run's campaign).
+constexpr int kRealSamples = 40;
 std::string real_campaign() {
   const fs::path d = scratch();
   std::ofstream(d / "three.yaml") << "estimators:\n  - {type: kinematic_aekf, name: aekf}\n"
@@ -138,26 +144,45 @@ std::string real_campaign() {
   const std::string s = FDI_SOURCE_DIR;
   std::ofstream(c) << "seed: 2\nflights: [{name: cruise, file: " << s << "/scenarios/flights/cruise.yaml}]\n"
                    << "sensors: " << s << "/scenarios/sensors/default.yaml\nestimators: three.yaml\n"
-                   << "dispersions: {monte_carlo: {runs: 8, draw: {mass_kg: {uniform: [260000, 320000]}, "
-                   << "xcg_pct_mac: {uniform: [15, 33]}}}}\n"
-                   << "fault_cases: [{file: " << s << "/scenarios/faults/seed-000-case-3.yaml}, {name: fault-free}]\n";
+                   << "dispersions: {monte_carlo: {runs: " << kRealSamples
+                   << ", draw: {mass_kg: {uniform: [260000, 320000]}, xcg_pct_mac: {uniform: [15, 33]}}}}\n"
+                   << "fault_cases: [{file: " << s << "/scenarios/faults/seed-000-case-3.yaml}, {name: fault-free}]\n"
+                   << "histories: {per_fault_case: 1}\n";
   return c.string();
+}
+
+// CPU time (user + system) of the whole process so far.
+double process_cpu_s() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
 }
 
 void BM_parallel_efficiency(benchmark::State& state) {
   const fdi::LoadedCampaign c = fdi::load_campaign(real_campaign());
   const fdi::RunTable t = fdi::build_run_table(c.spec);
-  double t1 = 0, t2 = 0;
+  double t1 = 0, t2 = 0, cpu1 = 0, cpu2 = 0;
   for (auto _ : state) {
-    const double one = run_into_new_db(c, t, 1), two = run_into_new_db(c, t, 2);
+    const double c0 = process_cpu_s();
+    const double one = run_into_new_db(c, t, 1);
+    const double c1 = process_cpu_s();
+    const double two = run_into_new_db(c, t, 2);
+    cpu1 += c1 - c0;
+    cpu2 += process_cpu_s() - c1;
     t1 += one;
     t2 += two;
     state.SetIterationTime(one + two);
   }
   const double n = static_cast<double>(state.iterations());
+  state.counters["runs"] = static_cast<double>(t.runs.size());
   state.counters["t1_s"] = t1 / n;
   state.counters["t2_s"] = t2 / n;
   state.counters["efficiency"] = t1 / (2.0 * t2);
+  // The work itself: the CPU seconds of the campaign on 2 threads over those on 1 (1: the second
+  // worker adds no work). On a loaded machine the wall times measure the machine; these do not.
+  state.counters["cpu1_s"] = cpu1 / n;
+  state.counters["cpu2_s"] = cpu2 / n;
 }
 BENCHMARK(BM_parallel_efficiency)->Name("campaign/parallel_efficiency")->UseManualTime()->Iterations(2)
     ->Unit(benchmark::kSecond);

@@ -10,30 +10,28 @@ namespace {
 
 double percent(int count, int total) { return total > 0 ? 100.0 * count / total : kNaN; }
 
-TableRow summarize_group(const std::vector<const RunRecord*>& group) {
-  TableRow row;
-  row.fault_case = group.front()->fault_case;
-  row.estimator = group.front()->estimator;
-  row.fault_free = is_fault_free_case(row.fault_case);
-  std::vector<double> dtps;
-  for (const RunRecord* r : group) {
-    if (r->failed) {
-      ++row.failed;
-      continue;
-    }
-    const RunOutcome& o = r->outcome;
-    ++row.runs;
-    row.flight_hours += r->flight_time_s / 3600.0;
-    if (o.false_alarm) ++row.false_alarms;
-    row.false_alarm_sensors += o.false_alarm_sensors;
-    if (!o.exact) ++row.inexact;
-    if (row.fault_free) continue;
-    if (o.detected && !o.late) ++row.detected;
-    if (o.missed) ++row.missed;
-    if (o.late) ++row.late;
-    if (o.isolation_correct) ++row.isolated;
-    if (o.detected && o.exact) dtps.push_back(o.dtp);
+// One record into the counts of its row (and its DTP into the row's list).
+void count(TableRow& row, std::vector<double>& dtps, const RunRecord& r) {
+  if (r.failed) {
+    ++row.failed;
+    return;
   }
+  const RunOutcome& o = r.outcome;
+  ++row.runs;
+  row.flight_hours += r.flight_time_s / 3600.0;
+  if (o.false_alarm) ++row.false_alarms;
+  row.false_alarm_sensors += o.false_alarm_sensors;
+  if (!o.exact) ++row.inexact;
+  if (row.fault_free) return;
+  if (o.detected && !o.late) ++row.detected;
+  if (o.missed) ++row.missed;
+  if (o.late) ++row.late;
+  if (o.isolation_correct) ++row.isolated;
+  if (o.detected && o.exact) dtps.push_back(o.dtp);
+}
+
+// The rates and the DTP statistics of a row from its counts.
+TableRow finish(TableRow row, std::vector<double> dtps) {
   if (row.fault_free) {
     if (row.flight_hours > 0.0) row.false_alarms_per_flight_hour = row.false_alarm_sensors / row.flight_hours;
   } else {
@@ -53,18 +51,30 @@ TableRow summarize_group(const std::vector<const RunRecord*>& group) {
 
 bool is_fault_free_case(std::string_view fault_case) { return fault_case.starts_with("fault-free"); }
 
-std::vector<TableRow> aggregate(std::span<const RunRecord> runs) {
-  std::map<std::pair<std::string_view, std::string_view>, std::size_t> index;
-  std::vector<std::vector<const RunRecord*>> groups;
-  for (const RunRecord& r : runs) {
-    const auto [it, added] = index.try_emplace({r.fault_case, r.estimator}, groups.size());
-    if (added) groups.emplace_back();
-    groups[it->second].push_back(&r);
+void RowAggregator::add(const RunRecord& r) {
+  const auto [it, added] = index_.try_emplace({r.fault_case, r.estimator}, counts_.size());
+  if (added) {
+    TableRow row;
+    row.fault_case = r.fault_case;
+    row.estimator = r.estimator;
+    row.fault_free = is_fault_free_case(row.fault_case);
+    counts_.push_back(std::move(row));
+    dtps_.emplace_back();
   }
+  count(counts_[it->second], dtps_[it->second], r);
+}
+
+std::vector<TableRow> RowAggregator::rows() const {
   std::vector<TableRow> rows;
-  rows.reserve(groups.size());
-  for (const auto& g : groups) rows.push_back(summarize_group(g));
+  rows.reserve(counts_.size());
+  for (std::size_t i = 0; i < counts_.size(); ++i) rows.push_back(finish(counts_[i], dtps_[i]));
   return rows;
+}
+
+std::vector<TableRow> aggregate(std::span<const RunRecord> runs) {
+  RowAggregator a;
+  for (const RunRecord& r : runs) a.add(r);
+  return a.rows();
 }
 
 }  // namespace fdi

@@ -2,22 +2,12 @@
 
 #include <fmt/format.h>
 
+#include "fdi/analysis/csv_field.hpp"
 #include "fdi/analysis/table_numbers.hpp"
 #include "fdi/analysis/table_writers.hpp"
 
 namespace fdi {
 namespace {
-
-// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
-std::string csv_field(std::string_view s) {
-  if (s.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(s);
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + '"';
-}
 
 std::string count(int n) { return fmt::format("{}", n); }
 

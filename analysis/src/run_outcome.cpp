@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fdi/analysis/signal_effects.hpp"
+
 namespace fdi {
 namespace {
 
@@ -22,6 +24,17 @@ struct Earliest {
   }
 };
 
+// Isolation needs every fault in sight: each fault at the origin monitored itself or through a
+// signal computed from it (a ps_1 fault through vtas_1). Without computed signals in play this is
+// "every faulty signal is monitored", the rule before effects were scored.
+bool every_fault_monitored(SignalMask faulty, SignalMask monitored) {
+  const SignalMask origins = fault_origins(faulty);
+  for (int s = 0; s < kSignalCount; ++s) {
+    if ((origins & signal_bit(s)) && (with_effects(signal_bit(s)) & monitored) == 0) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 double isolation_deadline_s(const FaultTruth& truth) {
@@ -33,8 +46,10 @@ RunOutcome combine_sensor_events(std::span<const SensorEvents> sensors, const Ru
   RunOutcome o;
   o.fault_free = run.faulty_signals == 0;
   Earliest detect, false_alarm;
+  SignalMask monitored = 0;
   for (const SensorEvents& s : sensors) {
     const SignalMask bit = signal_bit(s.signal);
+    monitored |= bit;
     if (!std::isnan(s.t_false_alarm_s)) {
       ++o.false_alarm_sensors;
       false_alarm.offer(s.t_false_alarm_s, s.t_false_alarm_is_lower_bound);
@@ -51,7 +66,8 @@ RunOutcome combine_sensor_events(std::span<const SensorEvents> sensors, const Ru
   o.late = o.detected && o.dtp > 1.0;  // a lower-bound DTP above 1 is late for certain
   o.false_alarm = o.false_alarm_sensors > 0;
   o.t_false_alarm_s = false_alarm.t;
-  o.isolation_correct = o.isolated_signals == run.faulty_signals;
+  o.isolation_correct = o.isolated_signals == (run.faulty_signals & monitored) &&
+                        every_fault_monitored(run.faulty_signals, monitored);
   o.exact = !detect.lower_bound && !false_alarm.lower_bound;
   return o;
 }

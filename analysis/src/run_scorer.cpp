@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "fdi/analysis/signal_effects.hpp"
+
 namespace fdi {
 
 bool RunScorerParams::is_valid(std::string* why) const {
@@ -31,10 +33,13 @@ bool RunScorerParams::is_valid(std::string* why) const {
   return true;
 }
 
-RunScorer::RunScorer(const FaultTruth& truth, const RunScorerParams& params) : params_(params) {
+RunScorer::RunScorer(const FaultTruth& injected, const RunScorerParams& params) : params_(params) {
   std::string why;
-  if (!truth.is_valid(&why)) throw std::invalid_argument("fault truth: " + why);
+  if (!injected.is_valid(&why)) throw std::invalid_argument("fault truth: " + why);
   if (!params.is_valid(&why)) throw std::invalid_argument("run scorer: " + why);
+  // Judged against what the faults make wrong: a Ps fault also makes its ADIRU's speeds faulty
+  // (signal_effects.hpp), so the stored traces carry each monitored signal's effective onset.
+  const FaultTruth truth = with_effects(injected);
   context_ = {truth.faulty_signals(), truth.first_onset_s(), truth.max_detection_time_s};
   isolation_deadline_s_ = isolation_deadline_s(truth);
   slot_of_signal_.fill(-1);

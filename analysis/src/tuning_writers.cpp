@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "fdi/analysis/csv_field.hpp"
 #include "fdi/analysis/table_numbers.hpp"
 #include "fdi/analysis/table_writers.hpp"
 
@@ -107,19 +108,13 @@ std::string tuning_csv(std::span<const EstimatorTuning> tunings) {
   std::string out =
       "estimator,variant,window,threshold,runs,fault_runs,detected,detection_pct,missed,late,false_alarm_runs,"
       "false_alarm_pct,flagged_healthy_after_onset,dtp_count,dtp_mean,dtp_max,inexact,largest_healthy_score,recommended\n";
-  auto quoted = [](const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + '"';
-  };
   for (const EstimatorTuning& e : tunings)
     for (std::size_t i = 0; i < e.variants.size(); ++i) {
       const VariantSweep& v = e.variants[i];
       for (std::size_t j = 0; j < v.points.size(); ++j) {
         const TuningPoint& p = v.points[j];
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted(e.estimator),
-                           quoted(v.variant), format_exact(v.window), format_exact(p.threshold), p.runs, p.fault_runs,
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(e.estimator),
+                           csv_field(v.variant), format_exact(v.window), format_exact(p.threshold), p.runs, p.fault_runs,
                            p.detected, format_exact(p.detection_pct), p.missed, p.late, p.false_alarm_runs,
                            format_exact(p.false_alarm_pct), p.flagged_healthy_after_onset, p.dtp_count, format_exact(p.dtp_mean),
                            format_exact(p.dtp_max), p.inexact,

@@ -1,5 +1,7 @@
 #include "fdi/campaign/estimate_csv.hpp"
 
+#include "fdi/analysis/csv_field.hpp"
+
 #include <fmt/format.h>
 
 #include <array>
@@ -42,7 +44,7 @@ EstimateCsvWriter::EstimateCsvWriter(std::ostream& out, std::vector<std::string>
                                      std::vector<std::string> leading, bool air_data_channels)
     : out_(out), estimators_(names.size()), leading_(leading.size()), air_data_channels_(air_data_channels) {
   const auto cols = columns(names, leading, air_data_channels);
-  for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << cols[i];
+  for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << csv_field(cols[i]);
   out_ << '\n';
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <string_view>
 
 #include "fdi/campaign/config_error.hpp"
 
@@ -48,6 +49,33 @@ bool is_column_safe(const std::string& s) {
          });
 }
 
+// The part of a name before a variant label: "aekf" of "aekf[window=50,threshold=3]".
+std::string base_of(const std::string& name) { return name.substr(0, name.find('[')); }
+
+// A campaign's list value makes variants named BASE[key=value,...] (expand_estimator_variants):
+// the label's values are YAML scalars, so they may hold '.', '+' and the like, but never the
+// brackets, quotes, commas or spaces that would make the label ambiguous.
+bool is_variant_label(std::string_view label) {
+  if (label.size() < 2 || label.front() != '[' || label.back() != ']') return false;
+  label = label.substr(1, label.size() - 2);
+  while (true) {
+    const std::size_t comma = label.find(',');
+    const std::string_view pair = label.substr(0, comma);
+    const std::size_t eq = pair.find('=');
+    if (eq == std::string_view::npos || !is_column_safe(std::string(pair.substr(0, eq))) || eq + 1 == pair.size())
+      return false;
+    for (char c : pair.substr(eq + 1))
+      if (c == '[' || c == ']' || c == '"' || c == '\'' || c == '=' || c == ' ' || c == '\t') return false;
+    if (comma == std::string_view::npos) return true;
+    label = label.substr(comma + 1);
+  }
+}
+
+bool is_valid_name(const std::string& name) {
+  const std::string base = base_of(name);
+  return is_column_safe(base) && (base.size() == name.size() || is_variant_label(std::string_view(name).substr(base.size())));
+}
+
 }  // namespace
 
 std::vector<EstimatorSpec> decode_estimators(const YAML::Node& seq, const std::string& file,
@@ -61,9 +89,9 @@ std::vector<EstimatorSpec> decode_estimators(const YAML::Node& seq, const std::s
     const EstimatorType* type = find_estimator_type(s.type);
     if (!type) d.fail_at("type", unknown_type_message(s.type));
     s.name = d.string_or("name", s.type);
-    if (!is_column_safe(s.name))
+    if (!is_valid_name(s.name))
       d.fail_at("name", "expected a name of letters, digits, '_' and '-' (it prefixes the output columns), "
-                        "found '" + s.name + "'");
+                        "found '" + (is_column_safe(base_of(s.name)) ? s.name : base_of(s.name)) + "'");
     const int line = d.has("name") ? d.node()["name"].Mark().line + 1 : d.node().Mark().line + 1;
     const auto [first, inserted] = line_of_name.emplace(s.name, line);
     if (!inserted)

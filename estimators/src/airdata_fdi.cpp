@@ -27,11 +27,13 @@ bool finite(double x) { return std::isfinite(x); }
 
 AirdataFdi::AirdataFdi(const AirdataFdiParams& p)
     : params_(p),
-      mach_hp_(p.high_pass_cutoff_hz),
+      mach_hf_(p.high_pass_cutoff_hz, p.mach_hf.confirm_s, p.mach_hf.hold_s),
+      zp_hf_(p.high_pass_cutoff_hz, p.zp_hf.confirm_s, p.zp_hf.hold_s),
       ground_speed_hp_(p.high_pass_cutoff_hz),
-      zp_minus_zg_hp_(p.high_pass_cutoff_hz),
       b_cl_slope_(p.slope.derivative_time_constant_s),
       reconfiguration_(p.probes) {
+  ps_probe_hf_.fill(zp_hf_);
+  pt_probe_hf_.fill(mach_hf_);
   tt_difference_lag_.time_constant_s = p.tt.smoothing_time_constant_s;
   reset();
 }
@@ -40,20 +42,18 @@ void AirdataFdi::restart_signal_indicators() {
   // After a reconfiguration the consolidated values change source: the high-passes start again
   // from the new source instead of reading the switch as a variation, and the memory of the
   // signature that led to the isolation has served.
-  mach_median_.reset();
-  zp_minus_zg_median_.reset();
+  mach_hf_.reset();
+  zp_hf_.reset();
+  for (auto& f : ps_probe_hf_) f.reset();
+  for (auto& f : pt_probe_hf_) f.reset();
   tt_difference_median_.reset();
-  mach_hp_.reset();
   ground_speed_hp_.reset();
-  zp_minus_zg_hp_.reset();
   tt_difference_started_ = false;
-  i_pt_.reset();
-  i_ps_.reset();
   i_tt_.reset();
   residual_pt_.reset();
   residual_pl_.reset();
   residual_tl_.reset();
-  raw_pt_ = raw_ps_ = raw_tt_ = false;
+  raw_tt_ = false;
   raw_eps_pt_ = raw_eps_pl_ = raw_eps_tl_ = false;
 }
 
@@ -63,8 +63,6 @@ void AirdataFdi::reset() {
   for (auto& row : decision_.probe_threshold) row.fill(p.probes.exclude_score);
   for (auto& row : decision_.probe_score) row.fill(kNaN);
   detection_ = Debounce(p.cl.confirm_s, 0.0);
-  i_pt_ = Debounce(p.mach_hf.confirm_s, p.mach_hf.hold_s);
-  i_ps_ = Debounce(p.zp_hf.confirm_s, p.zp_hf.hold_s);
   i_tt_ = Debounce(p.tt.confirm_s, 0.0);
   residual_pt_ = residual_pl_ = residual_tl_ = Debounce(p.residuals.confirm_s, 0.0);
   restart_signal_indicators();
@@ -95,7 +93,7 @@ void AirdataFdi::update_slope_indicator(double t, const AirdataFdiInputs& in, bo
   const double level = detection_.active() ? params_.cl.release_fraction * d.j_cl : d.j_cl;
   d.detected = detection_.update(t, std::abs(b) > level);
   if (d.detected && !was_detected_) {
-    const double window = params_.slope.slow_build_up_time_constants * mach_hp_.time_constant_s();
+    const double window = params_.slope.slow_build_up_time_constants * mach_hf_.time_constant_s();
     slow_detection_ = !(t - t_fast_slope_ <= window);  // NaN (never fast) counts as slow
     if (!finite(d.t_first_detection)) d.t_first_detection = t;
   }
@@ -141,7 +139,7 @@ const AirdataFdiDecision& AirdataFdi::step(const AirdataFdiInputs& in) {
   const double disa = finite(d.delta_isa_healthy_K) ? d.delta_isa_healthy_K : 0.0;
   const double T_s = finite(in.z_g_m) ? isa_temperature(in.z_g_m) + disa : kNaN;
   const double a = finite(T_s) && T_s > 0.0 ? speed_of_sound(T_s) : kNaN;
-  const double tau = mach_hp_.time_constant_s();
+  const double tau = mach_hf_.time_constant_s();
   const double mach_ref = finite(in.mach) ? in.mach : d.mach_p;
 
   // While the FDI is suspended the consolidated values are the reconverging estimate's (or a
@@ -159,23 +157,41 @@ const AirdataFdiDecision& AirdataFdi::step(const AirdataFdiInputs& in) {
   if (pressures_fresh && finite(value[kPt]) && finite(value[kPs]) && value[kPs] > 0.0) {
     const double m2 = airdata_fdi_mach_squared_from_pressures(value[kPt], value[kPs]);
     d.mach_p = std::sqrt(std::max(m2, 0.0));
-    d.mach_hf = mach_hp_.update(t, mach_median_.update(d.mach_p));
     const double dvg = finite(in.ground_speed_mps) ? ground_speed_hp_.update(t, in.ground_speed_mps) : 0.0;
     d.mach_hf_threshold =
         airdata_fdi_mach_hf_threshold(dvg, in.vgz_mps, finite(mach_ref) ? mach_ref : d.mach_p, a, T_s, tau, p.mach_hf);
-    raw_pt_ = std::abs(d.mach_hf) > d.mach_hf_threshold;
+    d.mach_hf = mach_hf_.sample(t, d.mach_p, d.mach_hf_threshold);
+    // The same signal from each Pt probe with the consolidated Ps: which Pt probes moved.
+    for (int i = 0; i < kAirdataProbeCount; ++i) {
+      if (!usable[kPt][i]) {
+        pt_probe_hf_[i].reset();  // starts again on the probe's next usable sample
+        continue;
+      }
+      const double m2_i = airdata_fdi_mach_squared_from_pressures(in.probe[kPt][i], value[kPs]);
+      pt_probe_hf_[i].sample(t, std::sqrt(std::max(m2_i, 0.0)), d.mach_hf_threshold);
+    }
   }
-  d.i_pt = i_pt_.update(t, raw_pt_);
+  d.i_pt = mach_hf_.update(t);
+  for (int i = 0; i < kAirdataProbeCount; ++i) d.probe_signal[kPt][i] = pt_probe_hf_[i].update(t);
 
   // I_PS: the high-passed z_P - z_G, threshold in V_gz (section 3.3, Fig. 5).
   if (!suspended && any_fresh(in, kPs) && finite(value[kPs]) && value[kPs] > 0.0 && finite(in.z_g_m)) {
     const double zp = isa_pressure_altitude(value[kPs]);  // eq. (3) inverted: the standard z_P
-    d.zp_minus_zg_hf_m = zp_minus_zg_hp_.update(t, zp_minus_zg_median_.update(zp - in.z_g_m));
     d.zp_minus_zg_hf_threshold_m = airdata_fdi_pressure_altitude_hf_threshold(in.vgz_mps, in.z_g_m, disa, value[kPs],
                                                                               T_s, tau, p.zp_hf);
-    raw_ps_ = std::abs(d.zp_minus_zg_hf_m) > d.zp_minus_zg_hf_threshold_m;
+    d.zp_minus_zg_hf_m = zp_hf_.sample(t, zp - in.z_g_m, d.zp_minus_zg_hf_threshold_m);
+    // The same signal from each Ps probe alone: which Ps probes moved against the GPS altitude.
+    for (int i = 0; i < kAirdataProbeCount; ++i) {
+      if (!usable[kPs][i] || !(in.probe[kPs][i] > 0.0)) {
+        ps_probe_hf_[i].reset();
+        continue;
+      }
+      if (!in.fresh[kPs][i]) continue;
+      ps_probe_hf_[i].sample(t, isa_pressure_altitude(in.probe[kPs][i]) - in.z_g_m, d.zp_minus_zg_hf_threshold_m);
+    }
   }
-  d.i_ps = i_ps_.update(t, raw_ps_);
+  d.i_ps = zp_hf_.update(t);
+  for (int i = 0; i < kAirdataProbeCount; ++i) d.probe_signal[kPs][i] = ps_probe_hf_[i].update(t);
 
   // Tt against the engine's Tt (section 3.3), at the TAT probes' own rate: at the engine's
   // (faster) ticks a held Tt sample would fill the median and let its spike through.
@@ -247,7 +263,14 @@ const AirdataFdiDecision& AirdataFdi::step(const AirdataFdiInputs& in) {
   bool changed = false;
   if (p.enabled) {
     auto isolate = [&](int q) {
-      if (reconfiguration_.isolate(static_cast<AirdataQuantity>(q), t)) {
+      // Ps and Pt: the probes whose own signal shows the fault, when the signals tell them apart.
+      std::array<bool, kAirdataProbeCount> which{true, true, true};
+      if (p.probes.isolate_by_own_signal && (q == kPs || q == kPt)) {
+        std::array<bool, kAirdataProbeCount> in_use{};
+        for (int i = 0; i < kAirdataProbeCount; ++i) in_use[i] = usable[q][i] && !reconfiguration_.excluded()[q][i];
+        which = airdata_fdi_probes_to_isolate(d.probe_signal[q], in_use, in.probe[q], in.predicted_sigma[q], p.probes);
+      }
+      if (reconfiguration_.isolate(static_cast<AirdataQuantity>(q), t, which)) {
         d.t_isolated[q] = t;
         changed = true;
       }

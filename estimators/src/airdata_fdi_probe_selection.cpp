@@ -61,4 +61,24 @@ bool airdata_fdi_minority_disagrees(const std::array<double, kAirdataProbeCount>
   return false;
 }
 
+std::array<bool, kAirdataProbeCount> airdata_fdi_probes_to_isolate(const std::array<bool, kAirdataProbeCount>& own_signal,
+                                                                   const std::array<bool, kAirdataProbeCount>& in_use,
+                                                                   const std::array<double, kAirdataProbeCount>& x,
+                                                                   double sigma, const AirdataFdiProbeParams& p) {
+  bool some_show = false, some_quiet = false, apart = std::isfinite(sigma) && sigma > 0.0;
+  for (int i = 0; i < kAirdataProbeCount; ++i) {
+    if (!in_use[i]) continue;
+    (own_signal[i] ? some_show : some_quiet) = true;
+    for (int j = 0; j < kAirdataProbeCount; ++j) {
+      if (!in_use[j] || !own_signal[i] || own_signal[j]) continue;
+      // NaN (a probe without a value) keeps them together.
+      apart = apart && std::abs(x[i] - x[j]) > p.exclude_score * sigma;
+    }
+  }
+  const bool two_groups = some_show && some_quiet && apart;
+  std::array<bool, kAirdataProbeCount> out{};
+  for (int i = 0; i < kAirdataProbeCount; ++i) out[i] = in_use[i] && (own_signal[i] || !two_groups);
+  return out;
+}
+
 }  // namespace fdi

@@ -37,11 +37,12 @@ void AirdataFdiReconfiguration::exclude(int q, int i, double t) {
   minority_[q][i].reset();
 }
 
-bool AirdataFdiReconfiguration::isolate(AirdataQuantity quantity, double t) {
+bool AirdataFdiReconfiguration::isolate(AirdataQuantity quantity, double t,
+                                        const std::array<bool, kAirdataProbeCount>& which) {
   const int q = airdata_quantity_index(quantity);
   bool changed = false;
   for (int i = 0; i < kAirdataProbeCount; ++i) {
-    if (excluded_[q][i]) continue;  // keeps its own re-admission clock
+    if (!which[i] || excluded_[q][i]) continue;  // an excluded probe keeps its re-admission clock
     exclude(q, i, t);
     changed = true;
   }

@@ -26,7 +26,7 @@ flights:
   - {name: pitch-up, file: ../flights/pitch-up.yaml, fixed: [altitude_ft, mach]}
   - {name: sideslip, file: ../flights/sideslip.yaml, fixed: [altitude_ft, mach]}
 sensors: ../sensors/default.yaml
-estimators: ../estimators/default.yaml
+estimators: ../estimators/seed-000.yaml
 dispersions:
   parametric:
     points:

@@ -76,4 +76,6 @@ estimators:
     initial_sigma_delta_isa_K: 2
     initial_sigma_z_c_m: 50
     reinflate_on_exclusion: true         # P += initial variances when a probe is newly excluded
-    fdi: {enabled: true}                 # false: indicators only, no probe is ever excluded
+    fdi:
+      enabled: true                      # false: indicators only, no probe is ever excluded
+      isolate_by_own_signal: true        # false: an isolation excludes every probe of the quantity

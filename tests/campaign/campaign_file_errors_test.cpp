@@ -131,9 +131,9 @@ TEST(CampaignFile, SmallCampaignLoadsWithExactRunCounts) {
   const RunTable t = build_run_table(c);
   EXPECT_EQ(t.samples.size(), 6u);
   ASSERT_EQ(t.runs.size(), 12u);
-  EXPECT_EQ(t.runs[0].key, "cruise/p000/seed-000-case-3");
-  EXPECT_EQ(t.runs[1].key, "cruise/p000/fault-free");
-  EXPECT_EQ(t.runs[11].key, "cruise/mc003/fault-free");
+  EXPECT_EQ(t.run_key(0), "cruise/p000/seed-000-case-3");
+  EXPECT_EQ(t.run_key(1), "cruise/p000/fault-free");
+  EXPECT_EQ(t.run_key(11), "cruise/mc003/fault-free");
   // Seeds differ between samples and do not depend on anything but the campaign seed and key.
   EXPECT_NE(t.samples[0].seed, t.samples[1].seed);
   EXPECT_EQ(build_run_table(c).samples[3].seed, t.samples[3].seed);
@@ -146,12 +146,12 @@ TEST(RunTable, ShardsPartitionTheSamplesAndKeepAFlightsCasesTogether) {
   for (int k = 1; k <= 4; ++k) {
     const RunTable s = shard_of(all, k, 4);
     for (const auto& r : s.runs) {
-      keys.insert(r.key);
-      EXPECT_EQ(r.key.rfind(s.samples[r.sample].key + "/", 0), 0u);
+      keys.insert(s.run_key(r));
+      EXPECT_EQ(s.run_key(r).rfind(s.samples[r.sample].key + "/", 0), 0u);
     }
   }
   std::multiset<std::string> expected;
-  for (const auto& r : all.runs) expected.insert(r.key);
+  for (const auto& r : all.runs) expected.insert(all.run_key(r));
   EXPECT_EQ(keys, expected);
 }
 

@@ -108,7 +108,7 @@ TEST_F(CampaignRunnerTest, EveryRunIsStoredWithItsScoresAndOneHistoryPerFaultCas
 TEST_F(CampaignRunnerTest, AFailedFlightIsStoredWithItsReasonAndTheCampaignGoesOn) {
   // A sample whose dispersed speed cannot be trimmed: its runs fail, the others run.
   RunTable t = *table_;
-  t.samples[0].values = {{"mach", 0.05}};
+  t.samples.set_values(0, {{"mach", 0.05}});
   ResultsStore store((dir_ / "f.db").string(), ResultsStore::Mode::create, meta());
   RunnerOptions o;
   o.threads = 2;

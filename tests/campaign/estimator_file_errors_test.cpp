@@ -3,6 +3,7 @@
 // scenarios/estimators/default.yaml decodes to exactly the defaults of each params struct and
 // builds every estimator of the registry.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <unistd.h>
 
@@ -75,6 +76,10 @@ const std::vector<BadEstimatorFile>& bad_files() {
       {"name_with_space.yaml",
        ":3:11: estimators[0].name: expected a name of letters, digits, '_' and '-' (it prefixes the "
        "output columns), found 'my voter'"},
+      // A variant label is key=value pairs; a campaign's list values make them.
+      {"name_with_bad_variant_label.yaml",
+       ":3:11: estimators[0].name: expected a name of letters, digits, '_' and '-' (it prefixes the "
+       "output columns), found 'voter[threshold_deg]'"},
       // Values.
       {"voter_negative_threshold.yaml",
        ":3:20: estimators[0].threshold_deg: expected a number in (0, 30], found -1"},
@@ -238,6 +243,7 @@ TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
     EXPECT_EQ(a.initial_sigma_z_c_m, d.initial_sigma_z_c_m);
     EXPECT_EQ(a.reinflate_on_exclusion, d.reinflate_on_exclusion);
     EXPECT_EQ(a.fdi.enabled, d.fdi.enabled);
+    EXPECT_EQ(a.fdi.probes.isolate_by_own_signal, d.fdi.probes.isolate_by_own_signal);
   }
   // Every type of the registry is in the file, and each builds on the default sensor suite.
   const SensorErrorBudget budget = error_budget(SensorSuiteSpec{}, SensorGeometry{}, 100.0);
@@ -250,6 +256,24 @@ TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
     EXPECT_EQ(e->type(), s.type);
   }
   EXPECT_EQ(types.size(), estimator_types().size());
+}
+
+// scenarios/estimators/seed-000.yaml (make run's campaign) holds seed 000's three estimators with
+// nothing but their types and names: the defaults, which default.yaml writes out (test above).
+TEST(EstimatorFiles, Seed000FileHoldsThePapersThreeEstimatorsAtTheirDefaults) {
+  const std::string path = test::source_path("scenarios/estimators/seed-000.yaml");
+  const auto specs = load_estimator_file(path);
+  const auto defaults = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
+  ASSERT_EQ(specs.size(), 3u);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    EXPECT_EQ(specs[i].type, defaults[i].type);
+    EXPECT_EQ(specs[i].name, defaults[i].name);
+  }
+  const YAML::Node root = YAML::LoadFile(path);
+  for (const YAML::Node& e : root["estimators"]) {
+    EXPECT_EQ(e.size(), 2u);
+    EXPECT_TRUE(e["type"] && e["name"]);
+  }
 }
 
 // Keys reach the params with their units converted, and an omitted name is the type.

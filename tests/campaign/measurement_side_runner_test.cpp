@@ -147,7 +147,7 @@ TEST_F(MeasurementSide, RecordedFramesRunWithFaultsAndWithoutEstimationErrors) {
   // number, a held one as an empty cell, a lost one as nan.
   {
     FlightSampleBuild b = build_flight_sample(sim, st, 0, {1});
-    ASSERT_EQ(st.runs[1].key, "f/nominal/fault-free");
+    ASSERT_EQ(st.run_key(1), "f/nominal/fault-free");
     std::ofstream csv(dir_ / "frames.csv");
     csv << "t";
     for (int s = 0; s < kSignalCount; ++s) csv << ',' << signal_name(s);

@@ -67,9 +67,8 @@ class DispersedParameters : public ::testing::Test {
 
   // The sample with `values`, built as the runner builds it, both fault cases.
   static FlightSampleBuild build(const ParameterSet& values) {
-    RunTable t;
-    t.samples = {{"cruise/p000", 0, values, 12345}};
-    t.runs = {{"cruise/p000/oscillations", 0, 0}, {"cruise/p000/fault-free", 0, 1}};
+    RunTable t = build_run_table(c_->spec);  // the nominal sample with both fault cases
+    t.samples.set_values(0, values);
     return build_flight_sample(*c_, t, 0, {0, 1});
   }
 

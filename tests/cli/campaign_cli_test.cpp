@@ -222,12 +222,31 @@ TEST_F(CampaignCli, ReplayRerunsARunExactly) {
   EXPECT_NE(r.err.find("the replayed scores equal the stored ones"), std::string::npos) << r.err;
   const Csv h = parse_csv(fdi::test::file_text(b));
   ASSERT_GT(h.rows.size(), 900u);
-  // Truth, frames and every estimator's outputs.
-  for (const char* c : {"t", "truth_V_tas", "truth_alpha", "truth_beta", "vtas_1", "alpha_2", "beta_3"})
+  // Truth, frames and every estimator's outputs, on every air-data channel: t, the truth of
+  // V_tas, alpha, beta, CAS and Mach, their 3 x 5 sensors, then 8 channels x (estimate, 3 scores,
+  // 3 flags) per estimator.
+  ASSERT_EQ(h.header.size(), 1u + 5u + 15u + without->estimators.size() * 8u * 7u);
+  for (const char* c : {"t", "truth_V_tas", "truth_alpha", "truth_beta", "truth_cas", "truth_mach", "vtas_1", "alpha_2",
+                        "beta_3", "cas_1", "mach_3"})
     EXPECT_GE(h.column(c), 0) << c;
   for (const auto& e : without->estimators)
-    for (const char* c : {".V_tas_hat", ".alpha_hat", ".score_alpha_1", ".flag_alpha_1", ".score_beta_3", ".flag_V_tas_2"})
+    for (const char* c : {".V_tas_hat", ".alpha_hat", ".score_alpha_1", ".flag_alpha_1", ".score_beta_3", ".flag_V_tas_2",
+                          ".cas_hat", ".mach_hat", ".score_ps_1", ".flag_pt_2", ".score_tt_3"})
       EXPECT_GE(h.column(e.estimator + c), 0) << e.estimator << c;
+  // The truth's air data is the flight's, held by the autopilot: Mach 0.8 at 35 000 ft in the ISA
+  // (218.81 K, 23 842 Pa: a = 296.54 m/s, impact pressure 12 500 Pa, CAS 139.89 m/s, by hand from
+  // the ISA and the subsonic pitot formula).
+  for (const auto& row : h.rows) {
+    const double tas = row[h.column("truth_V_tas")], cas = row[h.column("truth_cas")], mach = row[h.column("truth_mach")];
+    ASSERT_NEAR(mach, 0.8, 0.005) << "t = " << row[0];
+    ASSERT_NEAR(cas, 139.89 * mach / 0.8, 0.5) << "t = " << row[0];  // CAS/M: 174.86 m/s within 0.1 here
+    ASSERT_NEAR(tas / mach, 296.54, 0.1) << "t = " << row[0];
+    // Each ADIRU's CAS and Mach are its own measurement of the same air (default sensor errors).
+    for (int i = 1; i <= 3; ++i) {
+      ASSERT_NEAR(row[h.column("cas_" + std::to_string(i))], cas, 2.0) << "t = " << row[0];
+      ASSERT_NEAR(row[h.column("mach_" + std::to_string(i))], mach, 0.01) << "t = " << row[0];
+    }
+  }
   // Its scores and flags are the stored ones, bit for bit: per monitored vane, the first flag is
   // at the stored t_first_flag_s and the largest score while it is healthy (before its onset) is
   // the stored healthy maximum (for an estimator that confirms on one sample, whose confirmed

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/small_campaign_db.hpp"
 #include "fdi/campaign/tuning_runs.hpp"
@@ -127,6 +130,86 @@ TEST_F(PlotCli, WithoutPythonOrMatplotlibTheCommandSaysWhatToInstall) {
   EXPECT_EQ(bare.exit_code, 1);
   EXPECT_EQ(bare.err, "error: matplotlib is not installed for " + fake.string() +
                           "; `make deps` installs python3-matplotlib, FDIBENCH_PYTHON names another interpreter\n");
+}
+
+// `fdibench plot estimation` on a small seed-001 Monte Carlo (tests/data/campaigns/
+// seed001-estimation.yaml: 2 flight points x Ps and Pt biases and fault-free x the seed-001
+// estimators; 1.5 s): the figure of Figs. 6-7 is drawn from the very table `fdibench report
+// --estimation-errors` prints, and bad inputs are refused with their message, drawing nothing.
+class EstimationPlotCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() / ("fdibench-estimation-plot-" + std::to_string(::getpid())));
+    fs::remove_all(*dir_);
+    fs::create_directories(*dir_);
+    db_ = new std::string((*dir_ / "seed001.db").string());
+    const CliResult r = fdi::test::run_fdibench(
+        {"run", fdi::test::data_path("campaigns/seed001-estimation.yaml"), "--db", *db_, "--quiet", "--force"},
+        *dir_ / "run-stderr.txt");
+    if (r.exit_code != 0) ADD_FAILURE() << "fdibench run seed001-estimation.yaml failed: " << r.err;
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete db_;
+  }
+  CliResult run(const std::vector<std::string>& args) { return fdi::test::run_fdibench(args, *dir_ / "stderr.txt"); }
+  static fs::path* dir_;
+  static std::string* db_;
+};
+fs::path* EstimationPlotCli::dir_ = nullptr;
+std::string* EstimationPlotCli::db_ = nullptr;
+
+TEST_F(EstimationPlotCli, FiguresSixAndSevenAreDrawnFromTheReportsTable) {
+  const fs::path png = *dir_ / "errors.png", json = *dir_ / "errors.json", report = *dir_ / "report.json";
+  const CliResult r = run({"plot", "estimation", *db_, "--lambdas", "5", "1", "--json", json.string(), "--out",
+                           png.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + png.string() + "\n");
+  expect_png(png);
+  const CliResult t =
+      run({"report", *db_, "--estimation-errors", "5", "1", "--format", "json", "--out", report.string()});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const std::string table = fdi::test::file_text(json);
+  EXPECT_EQ(table, fdi::test::file_text(report));
+  // Not an empty figure: both Mach bins, with a CAS error of the air-data AEKF in each.
+  const auto j = nlohmann::json::parse(table);
+  EXPECT_EQ(j.at("lambda_cas_kt"), 5.0);
+  std::vector<double> airdata_bins;
+  for (const auto& row : j.at("rows")) {
+    if (row.at("estimator") != "airdata") continue;
+    airdata_bins.push_back(row.at("mach_low").get<double>());
+    EXPECT_GT(row.at("cas_normalised").get<double>(), 0.0);
+  }
+  ASSERT_EQ(airdata_bins.size(), 2u) << table;
+  EXPECT_NEAR(airdata_bins[0], 0.20, 1e-9);
+  EXPECT_NEAR(airdata_bins[1], 0.80, 1e-9);
+  // The default lambdas are 5 kt and 1 deg; one curve per fault case, one estimator.
+  const fs::path by_case = *dir_ / "by-case.png";
+  const CliResult c = run({"plot", "estimation", *db_, "--estimator", "airdata", "--by-fault-case", "--out",
+                           by_case.string()});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  expect_png(by_case);
+}
+
+TEST_F(EstimationPlotCli, BadInputsAreRefusedAndDrawNothing) {
+  const fs::path png = *dir_ / "bad.png";
+  const auto refused = [&](const std::vector<std::string>& args, const std::string& message) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n') + 1), message);
+    EXPECT_FALSE(fs::exists(png));
+  };
+  const std::string out = png.string();
+  refused({"plot", "estimation", (*dir_ / "missing.db").string(), "--out", out},
+          "db: File does not exist: " + (*dir_ / "missing.db").string() + "\n");
+  refused({"plot", "estimation", *db_, "--lambdas", "0", "1", "--out", out},
+          "error: --lambdas: lambda_CAS must be positive\n");
+  refused({"plot", "estimation", *db_, "--lambdas", "5", "-1", "--out", out},
+          "error: --lambdas: lambda_alpha must be positive\n");
+  refused({"plot", "estimation", *db_, "--lambdas", "5", "--out", out}, "--lambdas: At least 2 required but received 1\n");
+  refused({"plot", "estimation", *db_, "--estimator", "nobody", "--out", out},
+          "error: no fault run of estimator 'nobody' in " + *db_ + "\n");
 }
 
 }  // namespace

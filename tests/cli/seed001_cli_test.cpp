@@ -108,7 +108,9 @@ TEST_F(Seed001Cli, EstimateWithAirDataChannelsWritesTheCasAndTheProbesOfEveryEst
     ++rows;
     EXPECT_TRUE(std::isnan(std::stod(v[voter_cas])));  // the voter consolidates no CAS
     if (!std::isnan(std::stod(v[ps1]))) ++scored_ps;
-    if (std::stod(v[0]) > 5.0) ASSERT_NEAR(std::stod(v[cas]), reference, 1.5) << v[0];
+    if (std::stod(v[0]) > 5.0) {
+      ASSERT_NEAR(std::stod(v[cas]), reference, 1.5) << v[0];
+    }
   }
   EXPECT_EQ(rows, 2000);
   EXPECT_GT(scored_ps, 0);  // the air-data AEKF's status records of the Ps probes reach the CSV

@@ -269,7 +269,9 @@ TEST(AirdataAekf, WithItsFdiLogicSectionFourFaultsAreIsolated) {
     EXPECT_GT(flagged_at(lanes[1], Channel::ps, i), 115.0);
     EXPECT_LT(flagged_at(lanes[1], Channel::ps, i), 120.0);
   }
-  EXPECT_FALSE(lanes[1].last.status(signal_index(Channel::ps, 2))->fault);  // probe 3 kept (or re-admitted)
+  // Probe 3 kept throughout: its own z_P - z_G stayed quiet while 1-2 drifted away from it.
+  EXPECT_TRUE(std::isnan(flagged_at(lanes[1], Channel::ps, 2)));
+  EXPECT_FALSE(lanes[1].last.status(signal_index(Channel::ps, 2))->fault);
   for (int i = 0; i < 3; ++i) {
     EXPECT_GT(flagged_at(lanes[2], Channel::pt, i), 250.0);
     EXPECT_LT(flagged_at(lanes[2], Channel::pt, i), 255.0);

@@ -2,6 +2,7 @@
 // on scripted score sequences.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "fdi/estimators/airdata_fdi_probe_selection.hpp"
@@ -53,7 +54,66 @@ TEST(AirdataFdiProbeSelection, MinorityNeedsAPeerThatAgreesWithThePrediction) {
   EXPECT_FALSE(airdata_fdi_minority_disagrees({8.0, 4.0, 4.0}, {true, true, true}, 0, p));
 }
 
-// Section 4's Ps sequence: isolated at t0 with probes 1-2 drifting, probe 3 healthy.
+// Two of three Ps probes drift together (section 4): the median, hence I_PS and Table 1, follows
+// the pair; each probe's own signal says which moved, and the values split into two groups.
+TEST(AirdataFdiProbeSelection, IsolationExcludesTheProbesWhoseOwnSignalShowsTheFault) {
+  const AirdataFdiProbeParams p;  // exclude_score 5
+  const double sigma = 50.0;
+  using Flags = std::array<bool, 3>;
+  // Probes 1-2 700 Pa above probe 3 (14 sigma), their signals up, probe 3's quiet: 1-2 only.
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({true, true, false}, {true, true, true}, {102600.0, 102590.0, 101870.0}, sigma, p),
+            (Flags{true, true, false}));
+  // One probe's signal up, two quiet and apart from it: that one only.
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({false, true, false}, {true, true, true}, {101870.0, 102600.0, 101880.0}, sigma, p),
+            (Flags{false, true, false}));
+}
+
+// A fault common to the three probes: near its threshold the own signals are up on some probes and
+// not on others, but the values stay together; then every probe in use goes.
+TEST(AirdataFdiProbeSelection, IsolationExcludesEveryProbeWhenTheyCannotBeToldApart) {
+  const AirdataFdiProbeParams p;
+  const double sigma = 50.0;
+  using Flags = std::array<bool, 3>;
+  const std::array<double, 3> together{105480.0, 105520.0, 105470.0};  // within 1 sigma
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({false, true, false}, {true, true, true}, together, sigma, p),
+            (Flags{true, true, true}));
+  // Apart from one showing probe but not from the other (4.6 sigma < 5): together.
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({true, true, false}, {true, true, true}, {102600.0, 102100.0, 101870.0}, sigma, p),
+            (Flags{true, true, true}));
+  // Every signal up, or none: every probe.
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({true, true, true}, {true, true, true}, {1.0, 2.0, 900.0}, sigma, p),
+            (Flags{true, true, true}));
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({false, false, false}, {true, true, true}, {1.0, 2.0, 900.0}, sigma, p),
+            (Flags{true, true, true}));
+  // No usable scale: together.
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({true, true, false}, {true, true, true}, {102600.0, 102590.0, 101870.0},
+                                          std::nan(""), p),
+            (Flags{true, true, true}));
+  // A probe not in use is neither excluded again nor counted: probe 3 out already, 1 and 2 both
+  // up -> both; probe 1 without a value -> together.
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({true, false, false}, {true, true, false}, {900.0, 0.0, 0.0}, sigma, p),
+            (Flags{true, false, false}));
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({true, true, false}, {true, false, true}, {900.0, 0.0, 0.0}, sigma, p),
+            (Flags{true, false, false}));
+  EXPECT_EQ(airdata_fdi_probes_to_isolate({true, false, false}, {true, true, true}, {std::nan(""), 0.0, 0.0}, sigma, p),
+            (Flags{true, true, true}));
+}
+
+TEST(AirdataFdiReconfiguration, IsolationOfChosenProbesKeepsTheOthersInUse) {
+  AirdataFdiReconfiguration r;
+  const auto usable = all_usable();
+  EXPECT_TRUE(r.isolate(AirdataQuantity::ps, 10.0, {true, true, false}));
+  EXPECT_TRUE(r.excluded(AirdataQuantity::ps, 0));
+  EXPECT_TRUE(r.excluded(AirdataQuantity::ps, 1));
+  EXPECT_FALSE(r.excluded(AirdataQuantity::ps, 2));
+  EXPECT_FALSE(r.all_lost(AirdataQuantity::ps, usable));
+  EXPECT_TRUE(r.suspended(14.9));  // a reconfiguration all the same
+  EXPECT_FALSE(r.isolate(AirdataQuantity::ps, 20.0, {true, false, false}));  // nothing new
+  EXPECT_FALSE(r.isolate(AirdataQuantity::ps, 20.0, {false, false, false}));
+}
+
+// Section 4's Ps sequence with isolate_by_own_signal off (or own signals that cannot tell the
+// probes apart): isolated at t0 with probes 1-2 drifting, probe 3 healthy.
 TEST(AirdataFdiReconfiguration, IsolationExcludesAllThenReadmitsTheHealthyProbe) {
   AirdataFdiReconfiguration r;  // defaults: reconvergence 5 s, hold 5 s
   const auto usable = all_usable();

@@ -3,6 +3,8 @@
 // a warm atmosphere, single-sample spikes; allocation-free and reproducible.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 #include <functional>
 
@@ -69,32 +71,30 @@ Trace run(AirdataFdi& fdi, ScriptedWorld& world, double t_end,
 // Section 4, first fault: a common drift on Ps probes 1 and 2 (here -100 Pa/s from kOn),
 // with a filter whose Ps prediction follows the mean of the probes it uses (two faulty probes
 // outvote the healthy one: the estimate sides with them, and no probe is a minority for long
-// enough). Ps is isolated by I_PS, every Ps probe excluded while the filter reconverges on the
-// engine's Ps, then probe 3, healthy, is re-admitted; probes 1-2 stay excluded.
+// enough). I_PS, on the median, names Ps; each probe's own z_P - z_G names probes 1 and 2, whose
+// values have left probe 3's: they are excluded, probe 3 is kept throughout ("makes sure that any
+// valid information is used") and the engine's Ps is never needed.
 TEST(AirdataFdi, CommonPsDriftOnTwoProbesIsolatesPsAndKeepsProbe3) {
   ScriptedWorldParams wp;
   wp.follow_fraction = 1.0;
   wp.faults.push_back({AirdataQuantity::ps, {true, true, false}, kOn, 1e9, -100.0, 0.0});
   ScriptedWorld world(wp, 1);
   AirdataFdi fdi;
-  bool engine_while_all_out = true, ever_engine = false;
-  double t_readmitted = NAN;
-  const Trace tr = run(fdi, world, kOn + 100.0, [&](const AirdataFdiInputs& in, const AirdataFdiDecision& d) {
-    const double t = in.t;
-    const auto& x = d.excluded[kPs];
-    if (x[0] && x[1] && x[2]) engine_while_all_out = engine_while_all_out && d.use_engine[kPs];
+  bool probe3_ever_out = false, ever_engine = false;
+  std::array<bool, 3> signal_at_verdict{};
+  const Trace tr = run(fdi, world, kOn + 100.0, [&](const AirdataFdiInputs&, const AirdataFdiDecision& d) {
+    probe3_ever_out = probe3_ever_out || d.excluded[kPs][2];
     ever_engine = ever_engine || d.use_engine[kPs];
-    if (x[0] && x[1] && !x[2] && std::isnan(t_readmitted)) t_readmitted = t;
+    if (d.verdict == AirdataFdiVerdict::ps) signal_at_verdict = d.probe_signal[kPs];
   });
   ASSERT_TRUE(std::isfinite(tr.t_verdict_ps));
   EXPECT_GT(tr.t_verdict_ps, kOn);
   EXPECT_LT(tr.t_verdict_ps, kOn + 40.0);
   EXPECT_EQ(tr.verdicts, 1);
   EXPECT_TRUE(std::isnan(tr.t_verdict_pt));
-  EXPECT_TRUE(ever_engine);
-  EXPECT_TRUE(engine_while_all_out);
-  // Re-admitted after the reconvergence (5 s) and the hold (5 s).
-  EXPECT_NEAR(t_readmitted - tr.t_verdict_ps, 10.0, 0.5);
+  EXPECT_TRUE(signal_at_verdict[0] && signal_at_verdict[1] && !signal_at_verdict[2]);
+  EXPECT_FALSE(probe3_ever_out);
+  EXPECT_FALSE(ever_engine);
   const AirdataFdiDecision& d = fdi.decision();
   EXPECT_TRUE(d.excluded[kPs][0]);
   EXPECT_TRUE(d.excluded[kPs][1]);
@@ -105,6 +105,39 @@ TEST(AirdataFdi, CommonPsDriftOnTwoProbesIsolatesPsAndKeepsProbe3) {
   for (int q : {kAlpha, kPt, kTt}) {
     for (int i = 0; i < 3; ++i) EXPECT_FALSE(d.excluded[q][i]) << q << i;
   }
+}
+
+// The same drift with isolate_by_own_signal off (what happens too when the probes' own signals
+// cannot tell them apart): every Ps probe excluded while the filter reconverges on the engine's
+// Ps, then probe 3, healthy, re-admitted by the comparison; probes 1-2 stay excluded.
+TEST(AirdataFdi, CommonPsDriftWithoutOwnSignalsExcludesAllThenReadmitsProbe3) {
+  ScriptedWorldParams wp;
+  wp.follow_fraction = 1.0;
+  wp.faults.push_back({AirdataQuantity::ps, {true, true, false}, kOn, 1e9, -100.0, 0.0});
+  ScriptedWorld world(wp, 1);
+  AirdataFdiParams fp;
+  fp.probes.isolate_by_own_signal = false;
+  AirdataFdi fdi(fp);
+  bool engine_while_all_out = true, ever_engine = false;
+  double t_readmitted = NAN;
+  const Trace tr = run(fdi, world, kOn + 100.0, [&](const AirdataFdiInputs& in, const AirdataFdiDecision& d) {
+    const double t = in.t;
+    const auto& x = d.excluded[kPs];
+    if (x[0] && x[1] && x[2]) engine_while_all_out = engine_while_all_out && d.use_engine[kPs];
+    ever_engine = ever_engine || d.use_engine[kPs];
+    if (x[0] && x[1] && !x[2] && std::isnan(t_readmitted)) t_readmitted = t;
+  });
+  ASSERT_TRUE(std::isfinite(tr.t_verdict_ps));
+  EXPECT_EQ(tr.verdicts, 1);
+  EXPECT_TRUE(ever_engine);
+  EXPECT_TRUE(engine_while_all_out);
+  // Re-admitted after the reconvergence (5 s) and the hold (5 s).
+  EXPECT_NEAR(t_readmitted - tr.t_verdict_ps, 10.0, 0.5);
+  const AirdataFdiDecision& d = fdi.decision();
+  EXPECT_TRUE(d.excluded[kPs][0]);
+  EXPECT_TRUE(d.excluded[kPs][1]);
+  EXPECT_FALSE(d.excluded[kPs][2]);
+  EXPECT_FALSE(d.use_engine[kPs]);
 }
 
 // Section 4, second and third: a drift on all three Pt probes, isolated by I_PT; every Pt probe

@@ -1,6 +1,6 @@
-// fdibench plot history|dtp|tuning: the figures of analysis/plots/*.py (matplotlib, PNG by
-// default), fed with what fdibench writes: a replayed run's CSV, the per-run outcomes of a
-// database, the tuning sweep. The scripts are found through FDIBENCH_PLOTS_DIR, beside the
+// fdibench plot history|dtp|tuning|estimation: the figures of analysis/plots/*.py (matplotlib,
+// PNG by default), fed with what fdibench writes: a replayed run's CSV, the per-run outcomes of a
+// database, the tuning sweep, the estimation-error table (seed 001 Figs. 6-7). The scripts are found through FDIBENCH_PLOTS_DIR, beside the
 // executable (../share/fdibench/plots, an installed layout) or in the source tree this file was
 // compiled from; the
 // interpreter is FDIBENCH_PYTHON, else the first of python3 (PATH) and /usr/bin/python3 that
@@ -20,11 +20,14 @@
 #include <memory>
 #include <optional>
 
+#include "fdi/analysis/csv_field.hpp"
+#include "fdi/analysis/estimation_table.hpp"
 #include "fdi/analysis/tuning_writers.hpp"
 #include "fdi/campaign/commands.hpp"
 #include "fdi/campaign/report.hpp"
 #include "fdi/campaign/score_json.hpp"
 #include "fdi/campaign/tuning_runs.hpp"
+#include "fdi/models/constants.hpp"
 
 extern char** environ;
 
@@ -143,20 +146,13 @@ bool selects(const std::string& request, const std::string& name) {
   return request.empty() || name == request || estimator_base_name(name) == request;
 }
 
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + '"';
-}
-
 // The per-run outcomes the report's tables are made of, one line per run and estimator.
 std::string outcomes_csv(const ResultsStore& store, const std::string& estimator) {
   std::string out = "fault_case,estimator,failed,detected,missed,late,exact,dtp\n";
   for (const RunRecord& r : analysis_records(store)) {
     if (!selects(estimator, r.estimator)) continue;
     const RunOutcome& o = r.outcome;
-    out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_text(r.fault_case), csv_text(r.estimator), r.failed ? 1 : 0,
+    out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_field(r.fault_case), csv_field(r.estimator), r.failed ? 1 : 0,
                        !r.failed && o.detected ? 1 : 0, !r.failed && o.missed ? 1 : 0, !r.failed && o.late ? 1 : 0,
                        o.exact ? 1 : 0, !r.failed && std::isfinite(o.dtp) ? fmt::format("{}", o.dtp) : "");
   }
@@ -192,6 +188,40 @@ int plot_history(const HistoryOptions& o) {
   return run_script("run_history.py", args);
 }
 
+struct EstimationOptions {
+  std::string db, estimator, json, out;
+  std::vector<double> lambdas = {5.0, 1.0};  // lambda_CAS (kt), lambda_alpha (deg)
+  bool by_fault_case = false;
+};
+
+// The table of `fdibench report DB --estimation-errors` (the same function, the same JSON), then
+// estimation_errors.py on it.
+int plot_estimation(const EstimationOptions& o) {
+  EstimationTableParams p;
+  p.lambda_cas_mps = o.lambdas[0] * kKtToMps;
+  p.lambda_alpha_rad = o.lambdas[1] * kDegToRad;
+  p.by_fault_case = o.by_fault_case;
+  std::string why;
+  if (!p.is_valid(&why)) throw PlotError{"--lambdas: " + why, kExitUsage};
+  const ResultsStore store(o.db, ResultsStore::Mode::read);
+  std::vector<EstimationRow> rows = estimation_table(estimation_records(store), p);
+  if (!o.estimator.empty()) {
+    std::erase_if(rows, [&](const EstimationRow& r) { return !selects(o.estimator, r.estimator); });
+    if (rows.empty()) throw PlotError{fmt::format("no fault run of estimator '{}' in {}", o.estimator, o.db), kExitUsage};
+  }
+  if (rows.empty()) throw PlotError{fmt::format("{} has no fault run to draw", o.db)};
+  ScratchFile scratch(".json");
+  const fs::path json = o.json.empty() ? scratch.path : fs::path(o.json);
+  write_text(json, estimation_table_json(rows, p));
+  std::vector<std::string> args = {json.string(), "--out", o.out.empty() ? default_out(o.db, "-estimation.png") : o.out,
+                                   "--title",
+                                   fmt::format("{}: largest errors after the onset (lambda_CAS = {:g} kt, "
+                                               "lambda_alpha = {:g} deg)",
+                                               fs::path(o.db).filename().string(), o.lambdas[0], o.lambdas[1])};
+  if (o.by_fault_case) args.push_back("--by-fault-case");
+  return run_script("estimation_errors.py", args);
+}
+
 }  // namespace
 
 Command add_plot_command(CLI::App& app) {
@@ -200,9 +230,10 @@ Command add_plot_command(CLI::App& app) {
     std::string dtp_db, dtp_estimator, dtp_csv, dtp_out;
     std::string tuning_input, tuning_out;
     TuneRequest tuning;
+    EstimationOptions estimation;
   };
   auto o = std::make_shared<Opt>();
-  CLI::App* plot = app.add_subcommand("plot", "Draw a figure with analysis/plots/*.py (python3 + matplotlib): history, dtp or tuning");
+  CLI::App* plot = app.add_subcommand("plot", "Draw a figure with analysis/plots/*.py (python3 + matplotlib): history, dtp, tuning or estimation");
   plot->require_subcommand(1);
   plot->footer(
       "Examples:\n"
@@ -210,6 +241,7 @@ Command add_plot_command(CLI::App& app) {
       "  fdibench plot history out/case-2.csv --estimator aekf --threshold 10 --db out/seed-000-table2.db --run cruise/mc000/case-2\n"
       "  fdibench plot dtp out/seed-000-table2.db --out out/dtp.png\n"
       "  fdibench plot tuning out/seed-000-table2.db --estimator aekf --out out/tuning.png\n"
+      "  fdibench plot estimation out/seed-001-isolated-faults.db --lambdas 5 1 --out out/errors.png\n"
       "The interpreter is FDIBENCH_PYTHON, else python3 or /usr/bin/python3, whichever has matplotlib;\n"
       "the scripts are found in FDIBENCH_PLOTS_DIR, ../share/fdibench/plots beside fdibench, or the source tree.");
 
@@ -239,9 +271,22 @@ Command add_plot_command(CLI::App& app) {
   t->add_option("--thresholds", o->tuning.thresholds, "As fdibench tune --thresholds (with a database)");
   t->add_option("--out", o->tuning_out, "Image to write (default: the input's name with -tuning.png)");
 
-  return [o, h, d, t]() -> int {
+  CLI::App* e = plot->add_subcommand(
+      "estimation", "Largest CAS and AoA estimation errors by Mach over lambda_CAS, lambda_alpha (seed 001 Figs. 6-7)");
+  e->add_option("db", o->estimation.db, "Results database")->required()->check(CLI::ExistingFile);
+  e->add_option("--lambdas", o->estimation.lambdas,
+                "LAMBDA_CAS_KT LAMBDA_ALPHA_DEG, the target errors (default 5 1: docs/seed-001-results.md's choices)")
+      ->expected(2);
+  e->add_option("--estimator", o->estimation.estimator, "Only this estimator (all its variants) or variant");
+  e->add_flag("--by-fault-case", o->estimation.by_fault_case, "One curve per estimator and fault case");
+  e->add_option("--json", o->estimation.json,
+                "Also keep the table the figure is drawn from (as fdibench report --estimation-errors --format json)");
+  e->add_option("--out", o->estimation.out, "Image to write (default: DB's name with -estimation.png)");
+
+  return [o, h, d, t, e]() -> int {
     try {
       if (h->parsed()) return plot_history(o->history);
+      if (e->parsed()) return plot_estimation(o->estimation);
       if (d->parsed()) {
         const ResultsStore store(o->dtp_db, ResultsStore::Mode::read);
         ScratchFile scratch(".csv");

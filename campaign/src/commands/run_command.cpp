@@ -250,7 +250,7 @@ Command add_replay_command(CLI::App& app) {
     const RunTable t = build_run_table(c.spec);
     int index = -1;
     for (int i = 0; i < static_cast<int>(t.runs.size()); ++i)
-      if (t.runs[i].key == o->run) index = i;
+      if (t.run_key(static_cast<std::size_t>(i)) == o->run) index = i;
     if (index < 0) {
       std::cerr << "error: no run '" << o->run << "' in this campaign (fdibench list " << o->db << " --runs)\n";
       return kExitUsage;

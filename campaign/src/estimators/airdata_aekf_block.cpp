@@ -3,8 +3,8 @@
 // b_cl_sigma, delta_isa_change_K, z_c_change_m, atmosphere_change_s), its inputs
 // (gravity_mps2, lever_arm_correction, rate_derivative_samples, vane_rate_correction, use_beta,
 // min_airspeed_mps) and its initial covariance (initial_sigma_wind_mps, initial_sigma_delta_isa_K,
-// initial_sigma_z_c_m, reinflate_on_exclusion), and fdi: {enabled} (false: the FDI logic's indicators are computed, nothing is
-// excluded). Built on the run's sensor budget and the NOMINAL aircraft (its lift model).
+// initial_sigma_z_c_m, reinflate_on_exclusion), and fdi: {enabled (false: the FDI logic's indicators are computed, nothing is
+// excluded), isolate_by_own_signal (false: an isolation excludes every probe of the quantity)}. Built on the run's sensor budget and the NOMINAL aircraft (its lift model).
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +53,7 @@ std::any decode(MapDecoder& d) {
   p.reinflate_on_exclusion = d.boolean_or("reinflate_on_exclusion", p.reinflate_on_exclusion);
   if (auto f = d.optional_map("fdi")) {
     p.fdi.enabled = f->boolean_or("enabled", p.fdi.enabled);
+    p.fdi.probes.isolate_by_own_signal = f->boolean_or("isolate_by_own_signal", p.fdi.probes.isolate_by_own_signal);
     f->finish();
   }
   require_valid(d, p);

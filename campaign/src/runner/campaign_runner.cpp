@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <time.h>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include <fmt/format.h>
@@ -68,13 +70,27 @@ ChannelValues channel_truth(const TruthSample& s) {
   return v;
 }
 
-// The leading columns of a stored time history: the truth, then the three sensors of each
-// monitored channel, before the estimators' columns (EstimateCsvWriter).
+// The channels of a stored time history: the kinematic ones (seed 000's plots) and the
+// consolidated air data (seed 001's CAS and Mach), each with its truth and its three sensors.
+struct HistoryChannel {
+  Channel channel;
+  const char* truth_column;
+  double TruthSample::*truth;
+};
+constexpr std::array<HistoryChannel, 5> kHistoryChannels = {{{Channel::vtas, "truth_V_tas", &TruthSample::tas_mps},
+                                                             {Channel::alpha, "truth_alpha", &TruthSample::alpha},
+                                                             {Channel::beta, "truth_beta", &TruthSample::beta},
+                                                             {Channel::cas, "truth_cas", &TruthSample::cas_mps},
+                                                             {Channel::mach, "truth_mach", &TruthSample::mach}}};
+
+// The leading columns of a stored time history: the truths, then the three sensors of each
+// channel, before the estimators' columns (EstimateCsvWriter, every air-data channel).
 const std::vector<std::string>& history_columns() {
   static const std::vector<std::string> c = [] {
-    std::vector<std::string> v = {"truth_V_tas", "truth_alpha", "truth_beta"};
-    for (Channel ch : {Channel::vtas, Channel::alpha, Channel::beta})
-      for (int i = 0; i < kAdiruCount; ++i) v.push_back(std::string(signal_name(signal_index(ch, i))));
+    std::vector<std::string> v;
+    for (const HistoryChannel& h : kHistoryChannels) v.push_back(h.truth_column);
+    for (const HistoryChannel& h : kHistoryChannels)
+      for (int i = 0; i < kAdiruCount; ++i) v.push_back(std::string(signal_name(signal_index(h.channel, i))));
     return v;
   }();
   return c;
@@ -113,12 +129,10 @@ void step_lane(Lane& lane, const MeasurementFrame& frame, const TruthSample* tru
     lane.scorers[i].step(*lane.outputs[i], cv);
   }
   if (lane.writer) {
-    lane.leading[0] = truth ? truth->tas_mps : kNaN;
-    lane.leading[1] = truth ? truth->alpha : kNaN;
-    lane.leading[2] = truth ? truth->beta : kNaN;
-    int j = 3;
-    for (Channel ch : {Channel::vtas, Channel::alpha, Channel::beta})
-      for (int i = 0; i < kAdiruCount; ++i) lane.leading[j++] = frame(ch, i);
+    std::size_t j = 0;
+    for (const HistoryChannel& h : kHistoryChannels) lane.leading[j++] = truth ? truth->*h.truth : kNaN;
+    for (const HistoryChannel& h : kHistoryChannels)
+      for (int i = 0; i < kAdiruCount; ++i) lane.leading[j++] = frame(h.channel, i);
     lane.writer->write(frame.t, lane.outputs, lane.leading);
   }
 }
@@ -129,12 +143,12 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
                                          const std::vector<int>& runs,
                                          const std::function<bool(const RunEntry&)>& keep_history) {
   const double cpu0 = cpu_seconds();
-  const FlightSample& s = table.samples[sample_index];
+  const FlightSample s = table.samples[static_cast<std::size_t>(sample_index)];
   std::vector<StoredRun> out;
   for (int r : runs) {
     const RunEntry& e = table.runs[r];
     StoredRun rec;
-    rec.run_key = e.key;
+    rec.run_key = table.run_key(e);
     rec.flight = c.spec.flights[s.flight].name;
     rec.sample = s.key.substr(s.key.find('/') + 1);
     rec.fault_case = c.spec.fault_cases[e.fault_case].name;
@@ -175,7 +189,7 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
         lane.outputs.assign(lane.estimators.size(), nullptr);
         if (keep_history && keep_history(table.runs[runs[k]])) {
           lane.history = std::make_unique<std::ostringstream>();
-          lane.writer = std::make_unique<EstimateCsvWriter>(*lane.history, names, history_columns());
+          lane.writer = std::make_unique<EstimateCsvWriter>(*lane.history, names, history_columns(), true);
           lane.leading.assign(history_columns().size(), kNaN);
         }
       } catch (const std::exception& ex) {
@@ -244,33 +258,24 @@ CampaignSummary run_campaign(const LoadedCampaign& c, const RunTable& table, Res
   const auto t0 = std::chrono::steady_clock::now();
   CampaignSummary summary;
   summary.runs = table.runs.size();
-  const std::set<std::string> stored = store.stored_run_keys();
-  // The runs still to do, grouped by flight sample in one flat list (a few bytes per run: memory
-  // stays flat): those of sample i are todo[first[i] .. first[i + 1]).
-  std::vector<std::size_t> first(table.samples.size() + 1, 0);
-  std::vector<bool> done(table.runs.size(), false);
+  // The runs still to do: a bit per run. The runs of sample i are runs[first[i] .. first[i + 1])
+  // (the table keeps them together), so a sample's pending runs are read off its range.
+  const std::vector<bool> done = store.stored_runs(table.runs.size(), [&](std::size_t r) { return table.run_key(r); });
+  std::vector<std::uint32_t> first(table.samples.size() + 1, 0);
   for (std::size_t r = 0; r < table.runs.size(); ++r) {
-    done[r] = stored.count(table.runs[r].key) > 0;
+    if (r > 0 && table.runs[r].sample < table.runs[r - 1].sample)
+      throw std::invalid_argument("run_campaign: the table's runs are not grouped by sample");
     if (done[r]) ++summary.stored_before;
-    else ++first[table.runs[r].sample + 1];
+    ++first[static_cast<std::size_t>(table.runs[r].sample) + 1];
   }
   for (std::size_t i = 0; i < table.samples.size(); ++i) first[i + 1] += first[i];
-  std::vector<int> todo(first.back());
-  {
-    std::vector<std::size_t> next(first.begin(), first.end() - 1);
-    for (std::size_t r = 0; r < table.runs.size(); ++r)
-      if (!done[r]) todo[next[table.runs[r].sample]++] = static_cast<int>(r);
-  }
-  std::vector<int> samples;
-  for (std::size_t i = 0; i < table.samples.size(); ++i)
-    if (first[i + 1] > first[i]) samples.push_back(static_cast<int>(i));
 
   // Time histories: the first `histories_per_case` runs of each fault case in the order of the
   // whole campaign's table (not this shard's, so that shards keep the same ones), and the listed
   // ones.
   const std::vector<std::string> listed = history_run_keys(c.spec);
   const std::set<std::string> history_keys(listed.begin(), listed.end());
-  const auto keep_history = [&](const RunEntry& r) { return history_keys.count(r.key) > 0; };
+  const auto keep_history = [&](const RunEntry& r) { return history_keys.count(table.run_key(r)) > 0; };
 
   std::mutex mutex;  // the batch, the store, the progress
   std::vector<StoredRun> batch;
@@ -285,13 +290,14 @@ CampaignSummary run_campaign(const LoadedCampaign& c, const RunTable& table, Res
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, table.samples.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t i = range.begin(); i != range.end(); ++i) {
         if (options.stop && options.stop->load()) return;
-        const std::size_t k = static_cast<std::size_t>(samples[i]);
-        const std::vector<int> runs(todo.begin() + static_cast<std::ptrdiff_t>(first[k]),
-                                    todo.begin() + static_cast<std::ptrdiff_t>(first[k + 1]));
-        std::vector<StoredRun> records = run_flight_sample(c, table, samples[i], runs, keep_history);
+        std::vector<int> runs;
+        for (std::uint32_t r = first[i]; r < first[i + 1]; ++r)
+          if (!done[r]) runs.push_back(static_cast<int>(r));
+        if (runs.empty()) continue;
+        std::vector<StoredRun> records = run_flight_sample(c, table, static_cast<int>(i), runs, keep_history);
         const std::lock_guard<std::mutex> lock(mutex);
         for (auto& r : records) {
           ++summary.ran;

@@ -22,7 +22,7 @@ BuiltRun FlightSampleBuild::view() const {
 
 void sample_inputs(const LoadedCampaign& c, const RunTable& table, int sample_index, const std::vector<int>& runs,
                    RunInputs& nominal, RunInputs& dispersed) {
-  const FlightSample& s = table.samples[sample_index];
+  const FlightSample s = table.samples[static_cast<std::size_t>(sample_index)];
   nominal.flight = c.flights[s.flight];
   nominal.sensors = c.sensors;
   nominal.fault_cases.clear();
@@ -36,7 +36,7 @@ void sample_inputs(const LoadedCampaign& c, const RunTable& table, int sample_in
 
 FlightSampleBuild build_flight_sample(const LoadedCampaign& c, const RunTable& table, int sample_index,
                                       const std::vector<int>& runs) {
-  const FlightSample& s = table.samples[sample_index];
+  const FlightSample s = table.samples[static_cast<std::size_t>(sample_index)];
   FlightSampleBuild b;
   sample_inputs(c, table, sample_index, runs, b.nominal, b.inputs);
   b.flight = prepare_flight(b.inputs.flight);

@@ -1,6 +1,8 @@
 #include "fdi/campaign/report.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -8,64 +10,61 @@
 
 namespace fdi {
 
-std::vector<RunRecord> analysis_records(const ResultsStore& store) {
-  // One run at a time, without its history: memory follows the records, not the database.
-  std::vector<std::string> estimators;  // in the order first stored
-  std::vector<RunRecord> out;
-  out.reserve(store.score_count());  // no doubling: the records are most of the report's memory
-  std::vector<std::size_t> failed;   // a placeholder per failed run, expanded at the end
+namespace {
+
+// Every analysis record of the store, handed over one at a time in run-key order, without the
+// histories: memory stays flat however many runs the database holds. A failed run counts once
+// per estimator of the campaign (the names in the order first stored).
+void for_each_record(const ResultsStore& store, const std::function<void(const RunRecord&)>& visit) {
+  std::optional<std::vector<std::string>> estimators;  // read at the first failed run
   store.for_each_run(
       [&](const StoredRun& r) {
         if (!r.ok) {
-          RunRecord rec;
-          rec.fault_case = r.fault_case;
-          rec.failed = true;
-          failed.push_back(out.size());
-          out.push_back(rec);
+          if (!estimators) estimators = store.estimator_names();
+          for (const std::string& name : *estimators) {
+            RunRecord rec;
+            rec.fault_case = r.fault_case;
+            rec.estimator = name;
+            rec.failed = true;
+            visit(rec);
+          }
           return;
         }
         for (const auto& e : r.estimators) {
-          if (std::find(estimators.begin(), estimators.end(), e.estimator) == estimators.end())
-            estimators.push_back(e.estimator);
           const RunScore score = score_from_json(e.score_json);
           RunRecord rec;
           rec.fault_case = r.fault_case;
           rec.estimator = e.estimator;
           rec.outcome = score.outcome;
           rec.flight_time_s = score.flight_time_s();
-          out.push_back(rec);
+          visit(rec);
         }
       },
       false);
-  if (failed.empty()) return out;
-  // A failed run counts once per estimator of the campaign.
-  std::vector<RunRecord> expanded;
-  expanded.reserve(out.size() + failed.size() * estimators.size());
-  std::size_t next = 0;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    if (next < failed.size() && failed[next] == i) {
-      ++next;
-      for (const auto& name : estimators) {
-        RunRecord rec = out[i];
-        rec.estimator = name;
-        expanded.push_back(rec);
-      }
-    } else {
-      expanded.push_back(std::move(out[i]));
-    }
-  }
-  return expanded;
+}
+
+}  // namespace
+
+std::vector<RunRecord> analysis_records(const ResultsStore& store) {
+  std::vector<RunRecord> out;
+  out.reserve(store.score_count());
+  for_each_record(store, [&](const RunRecord& r) { out.push_back(r); });
+  return out;
 }
 
 std::vector<TableRow> report_rows(const ResultsStore& store) {
-  std::vector<RunRecord> records = analysis_records(store);
-  // Fault cases by name, the fault-free sets last; estimators in the campaign's order.
-  std::stable_sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) {
+  // The records are streamed into the rows' counts, never kept (bench/README.md, peak_rss).
+  RowAggregator rows;
+  for_each_record(store, [&](const RunRecord& r) { rows.add(r); });
+  std::vector<TableRow> out = rows.rows();
+  // Fault cases by name, the fault-free sets last; estimators in the campaign's order. Sorting
+  // the rows (stable: in the order their pairs first appear) gives the rows of the records sorted.
+  std::stable_sort(out.begin(), out.end(), [](const TableRow& a, const TableRow& b) {
     const bool fa = is_fault_free_case(a.fault_case), fb = is_fault_free_case(b.fault_case);
     if (fa != fb) return fb;
     return a.fault_case < b.fault_case;
   });
-  return aggregate(records);
+  return out;
 }
 
 std::vector<EstimationRecord> estimation_records(const ResultsStore& store) {

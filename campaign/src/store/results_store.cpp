@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -216,6 +217,21 @@ std::set<std::string> ResultsStore::stored_run_keys() const {
   return keys;
 }
 
+std::vector<bool> ResultsStore::stored_runs(std::size_t n, const std::function<std::string(std::size_t)>& key) const {
+  std::vector<bool> out(n, false);
+  {
+    Statement any(db_, "SELECT 1 FROM runs LIMIT 1");
+    if (!any.step()) return out;  // a new database: nothing to look up
+  }
+  Statement s(db_, "SELECT 1 FROM runs WHERE run_key = ?1");
+  for (std::size_t i = 0; i < n; ++i) {
+    s.bind(1, key(i));
+    out[i] = s.step();
+    s.reset();
+  }
+  return out;
+}
+
 void ResultsStore::append(const std::vector<StoredRun>& batch) {
   if (batch.empty()) return;
   exec("BEGIN IMMEDIATE");
@@ -333,6 +349,16 @@ std::size_t ResultsStore::score_count() const {
   Statement s(db_, "SELECT count(*) FROM scores");
   s.step();
   return static_cast<std::size_t>(s.integer(0));
+}
+
+std::vector<std::string> ResultsStore::estimator_names() const {
+  std::vector<std::string> names;
+  Statement s(db_, "SELECT estimator FROM scores ORDER BY run_key, rowid");
+  while (s.step()) {
+    std::string name = s.text(0);
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(std::move(name));
+  }
+  return names;
 }
 
 std::vector<StoredRun> ResultsStore::runs() const {

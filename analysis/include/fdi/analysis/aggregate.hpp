@@ -2,9 +2,11 @@
 // Per fault case x estimator statistics of scored runs: the rows of the report tables (issue 7,
 // "Tables"). Input and output are plain structs: the campaign fills RunRecords from its results
 // database, the table writers (table_writers.hpp) print the rows.
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fdi/analysis/run_outcome.hpp"
@@ -51,5 +53,19 @@ bool is_fault_free_case(std::string_view fault_case);
 
 // One row per (fault case, estimator), in the order the pairs first appear in `runs`.
 std::vector<TableRow> aggregate(std::span<const RunRecord> runs);
+
+// The same rows, one record at a time: a report streamed from a results database keeps the
+// counts of each row and the DTP of each detected run, not the records (memory stays flat as a
+// campaign grows).
+class RowAggregator {
+ public:
+  void add(const RunRecord& r);
+  std::vector<TableRow> rows() const;  // = aggregate() of the records added, in their order
+
+ private:
+  std::map<std::pair<std::string, std::string>, std::size_t> index_;
+  std::vector<TableRow> counts_;           // the counts so far, of each row
+  std::vector<std::vector<double>> dtps_;  // of each row
+};
 
 }  // namespace fdi

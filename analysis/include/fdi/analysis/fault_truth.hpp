@@ -2,7 +2,8 @@
 // What the scorer knows about a run and the estimator does not: which signals are faulty from
 // when, and the fault case's maximal allowed detection time t_max (reference-data.md, "Evaluation
 // criteria"). Plain data: the campaign fills it from the resolved fault case with one add() per
-// FaultSpec, so analysis/ needs no fault-model type (DESIGN.md: it uses result types only).
+// FaultSpec, so analysis/ needs no fault-model type (DESIGN.md: it uses result types only). It
+// holds the injected faults; RunScorer adds the signals they make wrong (signal_effects.hpp).
 #include <array>
 #include <cstdint>
 #include <string>

@@ -20,7 +20,9 @@ struct RunOutcome {
   double t_false_alarm_s = kNaN;
   int false_alarm_sensors = 0;     // sensors flagged while healthy
   SignalMask isolated_signals = 0; // sensors flagged at any step up to the isolation deadline
-  bool isolation_correct = false;  // isolated_signals == the faulty set
+  // isolated_signals == the faulty signals it monitors, and every fault monitored (itself or
+  // through a signal computed from it: signal_effects.hpp)
+  bool isolation_correct = false;
   // False only for a threshold sweep whose stored record lists stop before the answer: then
   // t_detect_s, dtp and t_false_alarm_s are lower bounds, and `late` is set only when the bound
   // already says so; every other field stays exact.
@@ -40,7 +42,7 @@ struct SensorEvents {
 
 // What the rules need to know about the run besides the events.
 struct RunContext {
-  SignalMask faulty_signals = 0;
+  SignalMask faulty_signals = 0;  // with the faults' effects (signal_effects.hpp)
   double t_onset_s = kNaN;  // the first onset of the run
   double t_max_s = 0.0;
 };

@@ -55,7 +55,8 @@ struct RunScore {
   long steps = 0;
   double flight_time_s() const { return steps > 0 ? t_end_s - t_start_s : 0.0; }
 
-  // The truth the verdict was judged against (a sweep judges again with it).
+  // The truth the verdict was judged against (a sweep judges again with it): the injected faults
+  // with their effects (signal_effects.hpp), as are the traces' onsets.
   SignalMask faulty_signals = 0;
   double t_onset_s = kNaN;  // first onset; NaN when fault-free
   double t_max_s = 0.0;

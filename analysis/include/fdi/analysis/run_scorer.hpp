@@ -31,7 +31,8 @@ struct RunScorerParams {
 
 class RunScorer {
  public:
-  // Throws std::invalid_argument when the truth or the parameters are not valid.
+  // `truth`: the injected faults; the scorer adds their effects (signal_effects.hpp). Throws
+  // std::invalid_argument when the truth or the parameters are not valid.
   explicit RunScorer(const FaultTruth& truth, const RunScorerParams& params = {});
 
   // One estimator step, in time order, with the truth at the same time.

@@ -72,6 +72,9 @@ class ResultsStore {
 
   const CampaignMeta& meta() const { return meta_; }
   std::set<std::string> stored_run_keys() const;
+  // Which of the runs key(0) .. key(n - 1) are stored, a bit each (a resume of a large campaign
+  // keeps no key set).
+  std::vector<bool> stored_runs(std::size_t n, const std::function<std::string(std::size_t)>& key) const;
   // One transaction for the batch: either every run of it is stored or none.
   void append(const std::vector<StoredRun>& batch);
   void mark_finished(const std::string& end_time_utc);
@@ -82,6 +85,8 @@ class ResultsStore {
   // history is megabytes; the tables never need one).
   void for_each_run(const std::function<void(const StoredRun&)>& visit, bool histories = true) const;
   std::size_t score_count() const;      // stored run x estimator rows
+  // Every estimator name stored, variants apart, in the order first stored (run-key order).
+  std::vector<std::string> estimator_names() const;
   std::vector<StoredRun> runs() const;  // every run with its scores, in run-key order
   std::optional<StoredRun> run(const std::string& run_key) const;
   const std::string& path() const { return path_; }

@@ -9,6 +9,7 @@
 // or removed without changing both sides.
 #include <array>
 
+#include "fdi/estimators/airdata_fdi_hf_indicator.hpp"
 #include "fdi/estimators/airdata_fdi_params.hpp"
 #include "fdi/estimators/airdata_fdi_quantity.hpp"
 #include "fdi/estimators/airdata_fdi_reconfiguration.hpp"
@@ -93,6 +94,9 @@ struct AirdataFdiDecision {
   // estimator's SensorStatus records.
   std::array<std::array<double, kAirdataProbeCount>, kAirdataQuantityCount> probe_score{};
   std::array<std::array<double, kAirdataProbeCount>, kAirdataQuantityCount> probe_threshold{};
+  // Per probe of Ps and Pt: its own signal indicator (I_PS's z_P - z_G, I_PT's Mach with the
+  // consolidated Ps, from that probe alone), which picks the probes to exclude at an isolation.
+  std::array<std::array<bool, kAirdataProbeCount>, kAirdataQuantityCount> probe_signal{};
 
   // Added by the FDI side (for output, plots and the scenario's report).
   double b_cl_slope = kNaN;        // pseudo-derivative of b_CL, 1/s
@@ -142,17 +146,19 @@ class AirdataFdi {
   AirdataFdiDecision decision_{};
 
   // Each sampled indicator's signal goes through a 3-sample median (single-sample spikes) first.
-  Median3Filter mach_median_, zp_minus_zg_median_, tt_difference_median_;
-  HighPassFilter mach_hp_, ground_speed_hp_, zp_minus_zg_hp_;
+  AirdataFdiHfIndicator mach_hf_, zp_hf_;  // I_PT, I_PS on the consolidated probes
+  std::array<AirdataFdiHfIndicator, kAirdataProbeCount> ps_probe_hf_, pt_probe_hf_;  // per probe
+  Median3Filter tt_difference_median_;
+  HighPassFilter ground_speed_hp_;
   PseudoDerivative b_cl_slope_;
   FirstOrderLag tt_difference_lag_{};
   bool tt_difference_started_ = false;
   double tt_difference_t_ = 0.0;
 
-  Debounce detection_, i_pt_, i_ps_, i_tt_;
+  Debounce detection_, i_tt_;
   Debounce residual_pt_, residual_pl_, residual_tl_;
   // Raw conditions of the sampled indicators, held between their fresh samples.
-  bool raw_pt_ = false, raw_ps_ = false, raw_tt_ = false;
+  bool raw_tt_ = false;
   bool raw_eps_pt_ = false, raw_eps_pl_ = false, raw_eps_tl_ = false;
 
   double t_fast_slope_ = kNaN;  // last time b_CL's slope towards larger |b_CL| exceeded J_SL

@@ -23,6 +23,10 @@ struct AirdataFdiProbeParams {
   // on-board consolidation does, with the estimate as the tie-break). Its quantity's indicators,
   // computed on the median, do not see a single faulty probe.
   bool exclude_minority = true;
+  // At an isolation of Ps or Pt, exclude only the probes whose own signal shows the fault when
+  // the signals and values split the probes into two groups (airdata_fdi_probes_to_isolate);
+  // false: every probe of the quantity, the healthy ones re-admitted by the comparison later.
+  bool isolate_by_own_signal = true;
   // Debounce of that exclusion: longer than one 2 Hz Tt sample (0.5 s), so that a single
   // sample's spike never excludes a probe.
   double minority_confirm_s = 1.0;
@@ -64,5 +68,22 @@ double airdata_fdi_consolidate(const std::array<double, kAirdataProbeCount>& x,
 bool airdata_fdi_minority_disagrees(const std::array<double, kAirdataProbeCount>& score,
                                     const std::array<bool, kAirdataProbeCount>& use, int i,
                                     const AirdataFdiProbeParams& p);
+
+// Which probes of a quantity the decision scheme has just isolated to exclude (seed 001 section 4:
+// "any valid information is used", probe 3 of the common Ps drift). The quantity's indicators are
+// computed on the consolidated value, which the median hands to a faulty pair: they name the
+// quantity, not the probes; and the filter's estimate has been pulled towards that pair, so the
+// comparison with it may point at the healthy probe. The same signal built from each probe alone
+// (`own_signal`: its z_P - z_G or Mach, high-passed, against the same threshold) depends neither
+// on the other probes nor on the estimate; near its threshold, though, it is up on some probes of
+// a fault common to all and not on others. So the probes in use whose own signal shows the fault
+// are excluded alone only when every probe in use whose signal is quiet also disagrees with every
+// one that shows it by more than exclude_score sigma (x: the probes' values, sigma: the scale of
+// the probe scores): two groups, the fault's and the healthy one. Otherwise every probe in use is
+// excluded, the healthy ones to be re-admitted by the comparison once the filter has reconverged.
+std::array<bool, kAirdataProbeCount> airdata_fdi_probes_to_isolate(const std::array<bool, kAirdataProbeCount>& own_signal,
+                                                                   const std::array<bool, kAirdataProbeCount>& in_use,
+                                                                   const std::array<double, kAirdataProbeCount>& x,
+                                                                   double sigma, const AirdataFdiProbeParams& p);
 
 }  // namespace fdi

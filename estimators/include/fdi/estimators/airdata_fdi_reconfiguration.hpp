@@ -2,10 +2,12 @@
 // The reconfiguration state machine of seed 001 section 4: which probes the filter may use, their
 // re-admission when healthy again, and the suspension of the FDI while the filter reconverges.
 //
-//  - isolate(q): the decision scheme isolated quantity q. Every probe of q is excluded: the
-//    filter's estimate had been pulled by the faulty probes while the fault built up, so a
-//    comparison with it cannot yet tell the healthy probes from the faulty ones. The filter then
-//    runs on the others (and the engine's pseudo-measurement of q, if it has one).
+//  - isolate(q, which): the decision scheme isolated quantity q; the probes marked in `which` are
+//    excluded (airdata_fdi_probes_to_isolate: those whose own signal shows the fault, or every
+//    probe when the signals cannot tell them apart: the filter's estimate had been pulled by the
+//    faulty probes while the fault built up, so a comparison with it cannot tell them either).
+//    The filter then runs on the others (and the engine's pseudo-measurement of q when none is
+//    left).
 //  - A probe excluded on its own (the minority rule, airdata_fdi_probe_selection.hpp) when it
 //    disagrees with the estimate that another probe of its quantity agrees with.
 //  - Re-admission: an excluded probe whose score stays below readmit_score for readmit_hold_s,
@@ -29,7 +31,8 @@ class AirdataFdiReconfiguration {
   void reset();
   // The scheme isolated quantity q at t. Returns whether anything changed (a probe that was
   // already excluded keeps its re-admission clock).
-  bool isolate(AirdataQuantity q, double t);
+  bool isolate(AirdataQuantity q, double t,
+               const std::array<bool, kAirdataProbeCount>& which = {true, true, true});
   // One step with each probe's score against the prediction (NaN: unusable) and whether its
   // latest sample is usable; `may_exclude` false (FDI suspended or disabled) blocks the minority
   // rule. Only the quantities marked in `process` are looked at (those with a new sample: the

@@ -1,0 +1,3 @@
+estimators:
+  - type: triplex_voter
+    name: "voter[threshold_deg]"
