@@ -37,6 +37,9 @@ AirdataFdiSchemeResult airdata_fdi_decide(double t, const AirdataFdiIndicators& 
     return r;
   }
   if (!s.armed) return r;
+  if (std::isnan(s.detected_since)) r.next.detected_since = t;
+  // Frame times are sums of a rounded dt (see debounce.cpp).
+  const bool may_identify = t - r.next.detected_since <= p.identify_timeout_s + 1e-9;
   auto isolated = [&](AirdataFdiVerdict v) {
     r.verdict = v;
     r.next.armed = false;
@@ -44,9 +47,9 @@ AirdataFdiSchemeResult airdata_fdi_decide(double t, const AirdataFdiIndicators& 
     r.next.pending_since = std::numeric_limits<double>::quiet_NaN();
     return r;
   };
-  if (in.i_ps) return isolated(AirdataFdiVerdict::ps);
-  if (in.i_pt) return isolated(AirdataFdiVerdict::pt);
-  if (s.unidentified) return r;  // still open to I_PS / I_PT, not to elimination
+  if (in.i_ps && may_identify) return isolated(AirdataFdiVerdict::ps);
+  if (in.i_pt && may_identify) return isolated(AirdataFdiVerdict::pt);
+  if (s.unidentified) return r;  // open to I_PS / I_PT within the window, never to elimination
   if (in.i_sl) {
     r.verdict = AirdataFdiVerdict::unidentified;
     r.next.unidentified = true;

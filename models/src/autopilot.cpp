@@ -373,7 +373,7 @@ ControlCommands Autopilot::law(double t, double hint, const TruthSample& s, std:
   // around it would otherwise see the integrator's lag.
   const double base_integral_rate = (1.0 - w_path) / p_.pitch.integral_time_s + w_path / p_.path_integral_time_s;
   double e_pitch = e_base, e_pitch_rate = rate_base, e_pitch_integral = e_base * base_integral_rate;
-  double alpha_like = w_path, e_pitch_ff = ff_base;  // feedforward: the target's own acceleration
+  double e_pitch_ff = ff_base;  // feedforward: the target's own acceleration
   double alpha_like_rate = w_path * air.alpha_dot;    // the alpha rate the lift damps
   for (const PitchPlan& pp : pitch_plans_) {
     if (!pp.window.contains(hint)) continue;
@@ -389,7 +389,6 @@ ControlCommands Autopilot::law(double t, double hint, const TruthSample& s, std:
     e_pitch_rate = (1.0 - w) * rate_base + w * rate_m + w_rate * (e_m - e_base);
     // The blended error at a blended rate: tracking the blend well, the integrand is 0.
     e_pitch_integral = e_pitch * ((1.0 - w) * base_integral_rate + w / p_.pitch.integral_time_s);
-    alpha_like = (1.0 - w) * w_path + w;
     alpha_like_rate = (1.0 - w) * w_path * air.alpha_dot + w * s.alpha_dot;
     e_pitch_ff = (1.0 - w) * ff_base - w_acc * (e_m - e_base);
     break;

@@ -10,6 +10,7 @@
 
 #include "fdi/campaign/config_error.hpp"
 #include "fdi/campaign/flight_sample_build.hpp"
+#include "fdi/models/aircraft.hpp"
 #include "fdi/models/constants.hpp"
 #include "test_support.hpp"
 
@@ -140,6 +141,28 @@ TEST_F(DispersedParameters, EveryFaultCaseOfASampleHasTheSameSensors) {
     for (int s = 0; s < kSignalCount; ++s)
       EXPECT_EQ(r.suite->pipeline(s).turn_on_bias(), b.runs[0].suite->pipeline(s).turn_on_bias());
   }
+}
+
+// The estimators are told the run's gross weight (an FMS knows it) but the nominal aerodynamics:
+// a dispersed lift slope stays the truth's alone, for seed 001's b_CL to absorb.
+TEST_F(DispersedParameters, EstimatorsKnowTheRunsMassButNotItsDispersedAerodynamics) {
+  const FlightSampleBuild b = build({{"mass_kg", 265000.0}, {"cl_alpha_scale", 1.1}});
+  const AircraftParams known = b.estimator_aircraft();
+  EXPECT_EQ(known.mass_kg, 265000.0);
+  EXPECT_NE(b.nominal.flight.aircraft.mass_kg, 265000.0);
+  // The lift slope of each model over alpha 3-5 deg at M 0.8.
+  auto slope = [](const AircraftParams& a) {
+    const Aircraft aircraft(a);
+    AeroInput in;
+    in.mach = 0.8;
+    in.tas = 240.0;
+    in.alpha = 3.0 * kDegToRad;
+    const double low = aircraft.aero().coefficients(in).lift;
+    in.alpha = 5.0 * kDegToRad;
+    return (aircraft.aero().coefficients(in).lift - low) / (2.0 * kDegToRad);
+  };
+  EXPECT_EQ(slope(known), slope(b.nominal.flight.aircraft));
+  EXPECT_NEAR(slope(b.inputs.flight.aircraft) / slope(b.nominal.flight.aircraft), 1.1, 1e-9);
 }
 
 TEST(DispersibleParameters, ACoefficientTheModelLacksIsRefused) {

@@ -109,8 +109,14 @@ struct Lane {
   double first_tt_K = 0.0, first_ps_Pa = 0.0, first_vn_mps = 0.0;
   // When every error is back within (0.5 K, 40 m, 2 m/s of horizontal wind) for good (NaN: never).
   double t_converged_s = std::nan("");
+  // The mass the filter is given (the crew's gross-weight entry); NaN: the flight's own.
+  double filter_mass_kg = std::nan("");
   std::unique_ptr<AirdataAekf> filter{};
   Errors errors{};
+  // After kSettle_s: means of b_CL and of the FDI's C_L at the measured alpha; any detection.
+  double b_cl_sum = 0.0, cl_sum = 0.0;
+  int b_cl_n = 0;
+  bool ever_detected = false;
   std::vector<double> cas{}, alpha{};  // every output, to compare lanes
   EstimatorOutput last{};
 };
@@ -121,7 +127,9 @@ void fly(const FlightSpec& spec, std::vector<Lane>& lanes, double duration_s) {
   const SensorErrorBudget budget = test::default_budget(s);
   std::vector<FaultCase> cases;
   for (Lane& l : lanes) {
-    l.filter = std::make_unique<AirdataAekf>(AirdataAekfParams{}, budget, s.aircraft);
+    AircraftParams known = s.aircraft;
+    if (std::isfinite(l.filter_mass_kg)) known.mass_kg = l.filter_mass_kg;
+    l.filter = std::make_unique<AirdataAekf>(AirdataAekfParams{}, budget, known);
     cases.push_back(l.faults);
   }
   std::vector<bool> started(lanes.size(), false);
@@ -141,6 +149,12 @@ void fly(const FlightSpec& spec, std::vector<Lane>& lanes, double duration_s) {
     if (!l.own_fdi) l.filter->override_decision(t.t >= l.exclude_from_s ? l.decision : AirdataFdiDecision{});
     const EstimatorOutput& out = l.filter->step(fr);
     l.errors.add(*l.filter, out, t, s);
+    if (t.t >= kSettle_s) {
+      l.b_cl_sum += l.filter->b_cl();
+      l.cl_sum += l.filter->fdi_inputs().cl_at_measured_alpha;
+      ++l.b_cl_n;
+      l.ever_detected = l.ever_detected || l.filter->decision().detected;
+    }
     const AtmosphereOffsets o = s.environment.atmosphere_at(t.altitude_m);
     const bool within = std::abs(l.filter->delta_isa_K() - o.delta_isa_K) < 0.5 &&
                         std::abs(l.filter->z_c_m() - o.baro_correction_m) < 40.0 &&
@@ -163,7 +177,7 @@ TEST(AirdataAekf, ConvergesOnTheTakeOffAndClimb) {
   std::vector<Lane> lanes(2);
   // The second starts 10 K, 2 kPa (~170 m of z_C) and 5 m/s of wind away from the first frame's
   // state: 5, 3.4 and 1.7 initial sigmas.
-  lanes[1] = Lane{.first_tt_K = 10.0, .first_ps_Pa = 2000.0, .first_vn_mps = 5.0};
+  lanes[1] = Lane{.faults = {}, .first_tt_K = 10.0, .first_ps_Pa = 2000.0, .first_vn_mps = 5.0};
   fly(climb(), lanes, 300.0);
   std::printf("[          ] converged for good (0.5 K, 40 m, 2 m/s) at %.2f s from the first frame's state, %.2f s "
               "from a state 10 K, 2 kPa, 5 m/s off\n", lanes[0].t_converged_s, lanes[1].t_converged_s);
@@ -284,6 +298,33 @@ TEST(AirdataAekf, WithItsFdiLogicSectionFourFaultsAreIsolated) {
   lanes[2].errors.print("own FDI, Pt 1-3 drift from 250 s, 260-400 s");
   EXPECT_LT(lanes[1].errors.cas_max, 5.0);
   EXPECT_LT(lanes[2].errors.cas_max, 10.0);
+}
+
+// Eq. (5) with the mass the filter is given: n_z m g = q S (C_L(alpha) + b_CL). A gross weight
+// entered wrong by the factor k leaves the same n_z, q and alpha, so b_CL takes the error:
+// b_1 - b_0 = (C_L + b_0) (k - 1). The isolated-fault campaign (docs/seed-001-results.md,
+// section 4) flew 250 t with the aircraft file's 288.8 t in the filter, k = 1.155: b_CL 0.07-0.23
+// above its value at the right mass, over J_CL's clean allowance (0.04, which budgets a 2 % weight
+// error), detected in 10 of its 20 fault-free 250 t runs and isolated as a Pt fault in 5. This is
+// why the filter must be given the flight's weight, not a nominal one.
+TEST(AirdataAekf, ItsLiftBiasTakesAGrossWeightError) {
+  const FlightSpec level = test::flight_spec("seed-001-level");
+  const double k = 288773.0 / 250000.0;
+  std::vector<Lane> lanes(2);
+  lanes[0].own_fdi = lanes[1].own_fdi = true;
+  lanes[1].filter_mass_kg = level.aircraft.mass_kg * k;
+  fly(level, lanes, 150.0);
+  const double b0 = lanes[0].b_cl_sum / lanes[0].b_cl_n, b1 = lanes[1].b_cl_sum / lanes[1].b_cl_n;
+  const double cl = lanes[0].cl_sum / lanes[0].b_cl_n;
+  const double expected = (cl + b0) * (k - 1.0);
+  std::printf("[          ] 60-150 s: C_L %.3f, b_CL %.4f at the right mass, %.4f with k = %.3f: shift %.4f, eq. (5) "
+              "%.4f\n", cl, b0, b1, k, b1 - b0, expected);
+  EXPECT_NEAR(b1 - b0, expected, 0.1 * expected);
+  const AirdataFdiClThresholdParams j;
+  EXPECT_LT(std::abs(b0), j.clean_cl_error);  // the right mass: the lift model's error only
+  EXPECT_GT(std::abs(b1), j.clean_cl_error);  // beyond what J_CL allows the lift model
+  EXPECT_FALSE(lanes[0].ever_detected);
+  for (const SensorStatus& st : lanes[0].last.sensors) EXPECT_TRUE(std::isnan(st.t_first_fault)) << st.signal;
 }
 
 }  // namespace

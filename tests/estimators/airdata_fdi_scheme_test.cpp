@@ -91,6 +91,33 @@ TEST(AirdataFdiScheme, UnidentifiedStaysOpenToAnIdentifyingIndicatorButNotToTabl
   EXPECT_EQ(v[2], AirdataFdiVerdict::ps);
 }
 
+TEST(AirdataFdiScheme, UnidentifiedClosesToIndicatorsThatRiseAfterTheIdentificationWindow) {
+  // A detection that stays up (a lift-model offset, a slow drift) with no identifying indicator:
+  // I_PT rising 10 s after the confirmation is a gust or a manoeuvre, not the detection's cause
+  // (the isolated-fault campaign: healthy Pt probes isolated 10-15 s into such detections).
+  const AirdataFdiSchemeParams p;
+  for (const bool slow : {true, false}) {
+    std::vector<Step> seq;
+    for (int k = 0; k <= 150; ++k) seq.push_back({100.0 + 0.1 * k, ind(true, slow, k >= 100, false)});
+    AirdataFdiSchemeState s;
+    const auto v = run(seq, p, nullptr, &s);
+    EXPECT_EQ(count(v, AirdataFdiVerdict::unidentified), 1) << slow;
+    EXPECT_EQ(count(v, AirdataFdiVerdict::pt), 0) << slow;
+    EXPECT_TRUE(s.unidentified);
+    // The same indicator at the window's last step still identifies the fault.
+    std::vector<Step> edge;
+    const int last = static_cast<int>(std::lround(p.identify_timeout_s / 0.1));
+    for (int k = 0; k <= last; ++k) edge.push_back({100.0 + 0.1 * k, ind(true, slow, k == last, false)});
+    EXPECT_EQ(run(edge, p).back(), AirdataFdiVerdict::pt) << slow;
+  }
+  // A new detection (after the first ended) opens a new window.
+  std::vector<Step> seq;
+  for (int k = 0; k <= 100; ++k) seq.push_back({0.1 * k, ind(true, true)});
+  seq.push_back({10.1, ind(false)});
+  seq.push_back({10.2, ind(true, false, true, false)});
+  EXPECT_EQ(run(seq, p).back(), AirdataFdiVerdict::pt);
+}
+
 TEST(AirdataFdiScheme, UnidentifiedClearsWhenTheDetectionEnds) {
   AirdataFdiSchemeState s;
   run({{0.0, ind(true, true)}, {1.0, ind(false)}}, {}, nullptr, &s);

@@ -169,9 +169,11 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
   try {
     FlightSampleBuild built = build_flight_sample(c, table, sample_index, runs);
     const bool recorded = has_recorded_measurements(built.inputs.flight);
-    // The estimators know the nominal aircraft's geometry and sensors, not the run's dispersed ones.
+    // The estimators know the nominal aircraft's geometry and sensors, not the run's dispersed
+    // ones, and the run's gross weight (FlightSampleBuild::estimator_aircraft).
     const SensorErrorBudget budget =
         error_budget(c.sensors, sensor_geometry(built.nominal.flight.aircraft), built.inputs.flight.rate_hz);
+    const AircraftParams known_aircraft = built.estimator_aircraft();
     std::vector<Lane> lanes(runs.size());
     for (std::size_t k = 0; k < runs.size(); ++k) {
       Lane& lane = lanes[k];
@@ -181,7 +183,7 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
       try {
         const FaultTruth truth = fault_truth(built.inputs.fault_cases[k]);
         for (const auto& spec : c.estimators) {
-          lane.estimators.push_back(build_estimator(spec, {budget, built.nominal.flight.aircraft}));
+          lane.estimators.push_back(build_estimator(spec, {budget, known_aircraft}));
           RunScorerParams p;
           p.confirm_samples = lane.estimators.back()->confirm_samples();
           lane.scorers.emplace_back(truth, p);

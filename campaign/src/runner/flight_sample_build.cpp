@@ -11,6 +11,12 @@ const MeasurementFrame* RunFrames::next(const TruthSample* truth) {
   return recorded->next(recorded_frame_, recorded_faults.get()) ? &recorded_frame_ : nullptr;
 }
 
+AircraftParams FlightSampleBuild::estimator_aircraft() const {
+  AircraftParams known = nominal.flight.aircraft;
+  known.mass_kg = inputs.flight.aircraft.mass_kg;
+  return known;
+}
+
 BuiltRun FlightSampleBuild::view() const {
   BuiltRun b{&flight, &nominal, {}, {}};
   for (const RunFrames& r : runs) {

@@ -39,6 +39,11 @@ struct FlightSampleBuild {
   std::vector<RunFrames> runs;  // in the order of `runs`
 
   BuiltRun view() const;
+  // What the estimators are told of the aircraft: the nominal model (aerodynamics, geometry; the
+  // run's dispersed coefficients stay unknown to them: seed 001's b_CL absorbs the difference)
+  // with the run's gross weight, which a real aircraft's FMS knows from its weight and balance
+  // (seed 001 eq. (5) divides the lift by it; J_CL budgets a 2 % weight error, docs/airdata-fdi.md).
+  AircraftParams estimator_aircraft() const;
 };
 
 // The sample's inputs, nominal and dispersed (no simulation built yet).

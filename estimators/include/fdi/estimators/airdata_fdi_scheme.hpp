@@ -15,9 +15,13 @@
 //                                     (or alpha, by elimination, if table1_confirms_alpha is off)
 //   One verdict per detection: after an isolation the scheme waits for |b_CL| to fall back below
 //   its release level before it may isolate again (the b_CL the fault pulled decays after the
-//   reconfiguration; it is not a second fault). A detection left unidentified stays open to a
-//   later identifying indicator. Nothing is decided while the FDI is suspended, and a detection
-//   seen during a suspension must end before one may lead to a verdict.
+//   reconfiguration; it is not a second fault). A detection left unidentified stays open to an
+//   identifying indicator (I_PS, I_PT) for identify_timeout_s from its confirmation, not longer:
+//   the high-passed signature of the fault that moved b_CL is there by then (below), and one
+//   that first rises later belongs to another event (turbulence, a manoeuvre: seen isolating
+//   healthy Pt probes 10-15 s into detections left open by a lift-model offset). Nothing is
+//   decided while the FDI is suspended, and a detection seen during a suspension must end before
+//   one may lead to a verdict.
 #include <limits>
 #include <string>
 
@@ -40,12 +44,17 @@ struct AirdataFdiSchemeState {
   bool armed = true;            // a detection may lead to an isolation
   bool unidentified = false;    // the current detection is unidentified
   double pending_since = std::numeric_limits<double>::quiet_NaN();  // waiting for an indicator
+  double detected_since = std::numeric_limits<double>::quiet_NaN();  // the detection's confirmation
 };
 
 struct AirdataFdiSchemeParams {
-  // How long a fast detection with no identifying indicator waits for one: I_PT and I_PS
-  // confirm within a fraction of a second of a pressure fault's onset and are held for 10 s, so
-  // a few seconds cover any ordering of the indicators against the b_CL confirmation.
+  // How long a detection with no identifying indicator waits for one: I_PT and I_PS confirm
+  // within a fraction of a second of a pressure fault's onset and are held for 10 s, so a few
+  // seconds cover any ordering of the indicators against the b_CL confirmation (b_CL, a Markov
+  // state of 5 s, lags the fault; the high-passes, tau 3.2 s, lead it). A slow drift's
+  // high-passed signature is its rate times tau_hp, steady a few tau_hp after the onset, so one
+  // still under its threshold this long after the confirmation stays under. The same window
+  // bounds how long an unidentified detection stays open to I_PS and I_PT.
   double identify_timeout_s = 5.0;
   // alpha only on positive evidence from Table 1 (true), or by elimination at the timeout
   // (false). Elimination would exclude every AoA probe on a pressure fault whose high-passed
