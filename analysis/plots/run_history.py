@@ -3,9 +3,10 @@
 channel, their fused value, the estimator's estimate and the truth; below, the health score of
 each sensor (the S factors of the kinematic AEKF, seed 000 eq. (23)) with the threshold T.
 
-Input: the CSV of `fdibench replay DB RUN --out FILE` (columns t, truth_V_tas, truth_alpha,
-truth_beta, vtas_1..3, alpha_1..3, beta_1..3, then per estimator NAME.C_hat, NAME.score_C_i,
-NAME.flag_C_i). `fdibench plot history` calls this script.
+Input: the CSV of `fdibench replay DB RUN --out FILE` (columns t, truth_C and C_1..3 for each
+channel C of V_tas (sensors vtas_i), alpha, beta, cas, mach, ps, pt, tt, then per estimator
+NAME.C_hat, NAME.score_C_i, NAME.flag_C_i). `fdibench plot history` calls this script; --channel
+picks C (seed 001's runs: cas, ps, pt, tt, where fdibench passes --fused none: no S factors).
 
 The fused value is not in the CSV: it is rebuilt from it by seed 000 eq. (24), alpha_c = sum(alpha_i /
 S*_i) / sum(1 / S*_i), S*_i = max(S_i, s_floor), with each sensor's last published score (s_floor
@@ -21,9 +22,12 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 import plot_common as pc  # noqa: E402
 
-SENSOR_PREFIX = {"alpha": "alpha", "beta": "beta", "V_tas": "vtas"}
-UNIT = {"alpha": ("deg", 180.0 / math.pi), "beta": ("deg", 180.0 / math.pi), "V_tas": ("m/s", 1.0)}
-SYMBOL = {"alpha": r"\alpha", "beta": r"\beta", "V_tas": r"V_{TAS}"}
+SENSOR_PREFIX = {"alpha": "alpha", "beta": "beta", "V_tas": "vtas", "cas": "cas", "mach": "mach", "ps": "ps",
+                 "pt": "pt", "tt": "tt"}
+UNIT = {"alpha": ("deg", 180.0 / math.pi), "beta": ("deg", 180.0 / math.pi), "V_tas": ("m/s", 1.0),
+        "cas": ("m/s", 1.0), "mach": ("-", 1.0), "ps": ("hPa", 0.01), "pt": ("hPa", 0.01), "tt": ("K", 1.0)}
+SYMBOL = {"alpha": r"\alpha", "beta": r"\beta", "V_tas": r"V_{TAS}", "cas": r"V_C", "mach": r"M", "ps": r"P_s",
+          "pt": r"P_t", "tt": r"T_t"}
 
 
 def parse_args():
@@ -97,7 +101,7 @@ def main():
                                    layout="constrained")
     colours = ["tab:red", "tab:orange", "tab:green"]
     for i in range(3):
-        top.plot(t, scaled(cols[sensors[i]]), color=colours[i], lw=0.8, label=f"${SYMBOL[ch]}_{i + 1}$ measured")
+        top.plot(t, scaled(cols[sensors[i]]), color=colours[i], lw=0.8, label=f"${{{SYMBOL[ch]}}}_{i + 1}$ measured")
     if a.fused == "eq24":
         fused = fused_eq24([cols[c] for c in sensors], [cols[c] for c in scores], [cols[c] for c in flags], a.s_floor)
         top.plot(t, scaled(fused), color="tab:purple", lw=1.0, ls="--", label="fused, eq. (24)")
@@ -137,7 +141,11 @@ def main():
             if a.t_max is not None:
                 ax.axvspan(a.onset, a.onset + a.t_max, color="grey", alpha=0.12, lw=0)
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper left", fontsize=8)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="upper left", fontsize=8)
+    if not any(line.get_label().startswith("score") for line in bottom.get_lines()):
+        # The estimator scores the probes, not this derived channel (the air-data AEKF and CAS, Mach).
+        bottom.text(0.5, 0.5, f"{name} gives no health score on {ch}", transform=bottom.transAxes, ha="center")
     if a.onset is not None:
         top.annotate("onset", (a.onset, 1.0), xycoords=("data", "axes fraction"), va="bottom", ha="center", fontsize=8)
     fig.suptitle(a.title or os.path.basename(a.csv))

@@ -223,11 +223,11 @@ TEST_F(CampaignCli, ReplayRerunsARunExactly) {
   const Csv h = parse_csv(fdi::test::file_text(b));
   ASSERT_GT(h.rows.size(), 900u);
   // Truth, frames and every estimator's outputs, on every air-data channel: t, the truth of
-  // V_tas, alpha, beta, CAS and Mach, their 3 x 5 sensors, then 8 channels x (estimate, 3 scores,
-  // 3 flags) per estimator.
-  ASSERT_EQ(h.header.size(), 1u + 5u + 15u + without->estimators.size() * 8u * 7u);
-  for (const char* c : {"t", "truth_V_tas", "truth_alpha", "truth_beta", "truth_cas", "truth_mach", "vtas_1", "alpha_2",
-                        "beta_3", "cas_1", "mach_3"})
+  // V_tas, alpha, beta, CAS, Mach, Ps, Pt and Tt, their 3 x 8 sensors, then 8 channels x
+  // (estimate, 3 scores, 3 flags) per estimator.
+  ASSERT_EQ(h.header.size(), 1u + 8u + 24u + without->estimators.size() * 8u * 7u);
+  for (const char* c : {"t", "truth_V_tas", "truth_alpha", "truth_beta", "truth_cas", "truth_mach", "truth_ps",
+                        "truth_pt", "truth_tt", "vtas_1", "alpha_2", "beta_3", "cas_1", "mach_3", "ps_1", "pt_2", "tt_3"})
     EXPECT_GE(h.column(c), 0) << c;
   for (const auto& e : without->estimators)
     for (const char* c : {".V_tas_hat", ".alpha_hat", ".score_alpha_1", ".flag_alpha_1", ".score_beta_3", ".flag_V_tas_2",
@@ -241,10 +241,21 @@ TEST_F(CampaignCli, ReplayRerunsARunExactly) {
     ASSERT_NEAR(mach, 0.8, 0.005) << "t = " << row[0];
     ASSERT_NEAR(cas, 139.89 * mach / 0.8, 0.5) << "t = " << row[0];  // CAS/M: 174.86 m/s within 0.1 here
     ASSERT_NEAR(tas / mach, 296.54, 0.1) << "t = " << row[0];
-    // Each ADIRU's CAS and Mach are its own measurement of the same air (default sensor errors).
+    // The probes' truth: Ps of 35 000 ft (the altitude hold keeps it within a few metres), Pt the
+    // impact pressure above it, Tt = Ts (1 + 0.2 M^2).
+    const double ps = row[h.column("truth_ps")], pt = row[h.column("truth_pt")], tt = row[h.column("truth_tt")];
+    ASSERT_NEAR(ps, 23842.0, 150.0) << "t = " << row[0];
+    ASSERT_NEAR(pt - ps, 12500.0 * (mach / 0.8) * (mach / 0.8), 250.0) << "t = " << row[0];
+    ASSERT_NEAR(tt, 218.81 * (1.0 + 0.2 * mach * mach), 0.3) << "t = " << row[0];
+    // Each ADIRU's CAS, Mach and probes are its own measurement of the same air (default sensor
+    // errors: tens of pascals, tenths of a kelvin).
     for (int i = 1; i <= 3; ++i) {
-      ASSERT_NEAR(row[h.column("cas_" + std::to_string(i))], cas, 2.0) << "t = " << row[0];
-      ASSERT_NEAR(row[h.column("mach_" + std::to_string(i))], mach, 0.01) << "t = " << row[0];
+      const std::string n = std::to_string(i);
+      ASSERT_NEAR(row[h.column("cas_" + n)], cas, 2.0) << "t = " << row[0];
+      ASSERT_NEAR(row[h.column("mach_" + n)], mach, 0.01) << "t = " << row[0];
+      ASSERT_NEAR(row[h.column("ps_" + n)], ps, 200.0) << "t = " << row[0];
+      ASSERT_NEAR(row[h.column("pt_" + n)], pt, 200.0) << "t = " << row[0];
+      ASSERT_NEAR(row[h.column("tt_" + n)], tt, 2.0) << "t = " << row[0];
     }
   }
   // Its scores and flags are the stored ones, bit for bit: per monitored vane, the first flag is

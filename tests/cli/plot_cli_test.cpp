@@ -69,6 +69,28 @@ TEST_F(PlotCli, HistoryOfAReplayedRunIsAPng) {
   expect_png(png);
 }
 
+// Seed 001's channels from the same replay: the CAS and the Ps probes with the air-data AEKF's
+// scores (the small campaign runs every estimator of default.yaml).
+TEST_F(PlotCli, HistoryOfAnAirDataChannelIsAPng) {
+  const std::string key = "cruise/mc000/seed-000-case-3";
+  const fs::path csv = *dir_ / "case-3-air.csv";
+  const CliResult replay = run({"replay", *db_, key, "--out", csv.string()});
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  for (const char* channel : {"cas", "ps"}) {
+    const fs::path png = *dir_ / (std::string("air-") + channel + ".png");
+    // cas: without a fused value by default; ps: asked for none.
+    std::vector<std::string> args = {"plot", "history", csv.string(), "--estimator", "airdata", "--channel", channel,
+                                     "--out", png.string()};
+    if (std::string(channel) == "ps") args.insert(args.end(), {"--fused", "none"});
+    const CliResult r = run(args);
+    ASSERT_EQ(r.exit_code, 0) << channel << ": " << r.err;
+    expect_png(png);
+  }
+  const CliResult bad = run({"plot", "history", csv.string(), "--channel", "altitude"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("altitude"), std::string::npos) << bad.err;
+}
+
 TEST_F(PlotCli, HistoryWithoutAScoreColumnNamesIt) {
   // The columns of fdibench replay but the third alpha score.
   const fs::path csv = *dir_ / "short.csv";

@@ -160,13 +160,17 @@ std::string outcomes_csv(const ResultsStore& store, const std::string& estimator
 }
 
 struct HistoryOptions {
-  std::string csv, estimator, channel = "alpha", db, run, title, out;
+  std::string csv, estimator, channel = "alpha", fused, db, run, title, out;
   std::optional<double> threshold;
 };
 
 int plot_history(const HistoryOptions& o) {
   std::vector<std::string> args = {o.csv, "--channel", o.channel, "--out", o.out.empty() ? default_out(o.csv, ".png") : o.out};
   if (!o.estimator.empty()) args.insert(args.end(), {"--estimator", o.estimator});
+  // Eq. (24)'s fused value needs S factors: the kinematic channels' scores; seed 001's air-data
+  // channels are scored otherwise.
+  const bool kinematic = o.channel == "alpha" || o.channel == "beta" || o.channel == "V_tas";
+  args.insert(args.end(), {"--fused", o.fused.empty() ? (kinematic ? "eq24" : "none") : o.fused});
   if (o.threshold) args.insert(args.end(), {"--threshold", fmt::format("{}", *o.threshold)});
   std::string title = o.title;
   if (!o.db.empty()) {
@@ -249,7 +253,11 @@ Command add_plot_command(CLI::App& app) {
       "history", "One run against time, as seed 000 Figs. 3-9: the three sensors, fused value, estimate, truth; the scores and T");
   h->add_option("csv", o->history.csv, "Time history CSV (fdibench replay DB RUN --out FILE)")->required()->check(CLI::ExistingFile);
   h->add_option("--estimator", o->history.estimator, "Estimator whose columns to draw (default: the first in the CSV)");
-  h->add_option("--channel", o->history.channel, "alpha, beta or V_tas")->check(CLI::IsMember({"alpha", "beta", "V_tas"}));
+  h->add_option("--channel", o->history.channel, "alpha, beta, V_tas, or seed 001's cas, mach, ps, pt, tt (default alpha)")
+      ->check(CLI::IsMember({"alpha", "beta", "V_tas", "cas", "mach", "ps", "pt", "tt"}));
+  h->add_option("--fused", o->history.fused,
+                "eq24: draw seed 000 eq. (24)'s fused value, rebuilt from the scores; none (default for cas, mach, ps, pt, tt)")
+      ->check(CLI::IsMember({"eq24", "none"}));
   h->add_option("--threshold", o->history.threshold, "The estimator's threshold T, drawn with the scores");
   auto* db = h->add_option("--db", o->history.db, "The run's database: its fault onset and allowed detection time are drawn")
                  ->check(CLI::ExistingFile);

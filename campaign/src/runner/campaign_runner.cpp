@@ -70,18 +70,22 @@ ChannelValues channel_truth(const TruthSample& s) {
   return v;
 }
 
-// The channels of a stored time history: the kinematic ones (seed 000's plots) and the
-// consolidated air data (seed 001's CAS and Mach), each with its truth and its three sensors.
+// The channels of a stored time history: the kinematic ones (seed 000's plots), the consolidated
+// air data (seed 001's CAS and Mach) and the probes they come from (Ps, Pt, Tt), each with its
+// truth and its three sensors.
 struct HistoryChannel {
   Channel channel;
   const char* truth_column;
   double TruthSample::*truth;
 };
-constexpr std::array<HistoryChannel, 5> kHistoryChannels = {{{Channel::vtas, "truth_V_tas", &TruthSample::tas_mps},
+constexpr std::array<HistoryChannel, 8> kHistoryChannels = {{{Channel::vtas, "truth_V_tas", &TruthSample::tas_mps},
                                                              {Channel::alpha, "truth_alpha", &TruthSample::alpha},
                                                              {Channel::beta, "truth_beta", &TruthSample::beta},
                                                              {Channel::cas, "truth_cas", &TruthSample::cas_mps},
-                                                             {Channel::mach, "truth_mach", &TruthSample::mach}}};
+                                                             {Channel::mach, "truth_mach", &TruthSample::mach},
+                                                             {Channel::ps, "truth_ps", &TruthSample::p_static_Pa},
+                                                             {Channel::pt, "truth_pt", &TruthSample::p_total_Pa},
+                                                             {Channel::tt, "truth_tt", &TruthSample::T_total_K}}};
 
 // The leading columns of a stored time history: the truths, then the three sensors of each
 // channel, before the estimators' columns (EstimateCsvWriter, every air-data channel).
