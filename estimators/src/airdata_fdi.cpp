@@ -34,6 +34,7 @@ AirdataFdi::AirdataFdi(const AirdataFdiParams& p)
       reconfiguration_(p.probes) {
   ps_probe_hf_.fill(zp_hf_);
   pt_probe_hf_.fill(mach_hf_);
+  alpha_probe_hf_.fill(AirdataFdiHfIndicator(p.high_pass_cutoff_hz, p.alpha_hf.confirm_s, p.alpha_hf.hold_s));
   tt_difference_lag_.time_constant_s = p.tt.smoothing_time_constant_s;
   reset();
 }
@@ -46,6 +47,7 @@ void AirdataFdi::restart_signal_indicators() {
   zp_hf_.reset();
   for (auto& f : ps_probe_hf_) f.reset();
   for (auto& f : pt_probe_hf_) f.reset();
+  for (auto& f : alpha_probe_hf_) f.reset();
   tt_difference_median_.reset();
   ground_speed_hp_.reset();
   tt_difference_started_ = false;
@@ -193,6 +195,24 @@ const AirdataFdiDecision& AirdataFdi::step(const AirdataFdiInputs& in) {
   d.i_ps = zp_hf_.update(t);
   for (int i = 0; i < kAirdataProbeCount; ++i) d.probe_signal[kPs][i] = ps_probe_hf_[i].update(t);
 
+  // Each vane's own high-passed alpha: which vanes moved. Not against the filter's predicted
+  // alpha: the vanes are its only fast alpha information, and the prediction follows the vanes in
+  // use within a second (two faulty vanes pull it 2/3 of their bias towards them, so the healthy
+  // vane would show the larger step). The aircraft's own alpha changes move every vane alike;
+  // like the other per-probe signals it decides nothing alone.
+  if (!suspended && any_fresh(in, kAlpha)) {
+    const double tas = finite(mach_ref) && finite(a) ? mach_ref * a : in.ground_speed_mps;
+    const double j = airdata_fdi_alpha_hf_threshold(in.predicted_sigma[kAlpha], tas, p.alpha_hf);
+    for (int i = 0; i < kAirdataProbeCount; ++i) {
+      if (!usable[kAlpha][i]) {
+        alpha_probe_hf_[i].reset();
+        continue;
+      }
+      if (in.fresh[kAlpha][i]) alpha_probe_hf_[i].sample(t, in.probe[kAlpha][i], j);
+    }
+  }
+  for (int i = 0; i < kAirdataProbeCount; ++i) d.probe_signal[kAlpha][i] = alpha_probe_hf_[i].update(t);
+
   // Tt against the engine's Tt (section 3.3), at the TAT probes' own rate: at the engine's
   // (faster) ticks a held Tt sample would fill the median and let its spike through.
   if (!suspended && any_fresh(in, kTt) && finite(value[kTt]) && finite(in.eng_tt_K)) {
@@ -263,9 +283,10 @@ const AirdataFdiDecision& AirdataFdi::step(const AirdataFdiInputs& in) {
   bool changed = false;
   if (p.enabled) {
     auto isolate = [&](int q) {
-      // Ps and Pt: the probes whose own signal shows the fault, when the signals tell them apart.
+      // Alpha, Ps and Pt: the probes whose own signal shows the fault, when the signals tell them
+      // apart (Tt has no per-probe signal).
       std::array<bool, kAirdataProbeCount> which{true, true, true};
-      if (p.probes.isolate_by_own_signal && (q == kPs || q == kPt)) {
+      if (p.probes.isolate_by_own_signal && q != kTt) {
         std::array<bool, kAirdataProbeCount> in_use{};
         for (int i = 0; i < kAirdataProbeCount; ++i) in_use[i] = usable[q][i] && !reconfiguration_.excluded()[q][i];
         which = airdata_fdi_probes_to_isolate(d.probe_signal[q], in_use, in.probe[q], in.predicted_sigma[q], p.probes);

@@ -10,7 +10,8 @@ bool AirdataFdiParams::is_valid(std::string* why) const {
   return airdata_fdi_checks::inside(why, "high_pass_cutoff_hz", high_pass_cutoff_hz, 0.0, 1.0) &&
          airdata_fdi_checks::non_negative(why, "start_suspension_s", start_suspension_s) &&
          cl.is_valid(why) && slope.is_valid(why) && mach_hf.is_valid(why) && zp_hf.is_valid(why) &&
-         tt.is_valid(why) && residuals.is_valid(why) && scheme.is_valid(why) && probes.is_valid(why);
+         tt.is_valid(why) && alpha_hf.is_valid(why) && residuals.is_valid(why) && scheme.is_valid(why) &&
+         probes.is_valid(why);
 }
 
 }  // namespace fdi

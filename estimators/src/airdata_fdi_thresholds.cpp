@@ -43,6 +43,12 @@ bool AirdataFdiPressureAltitudeHfParams::is_valid(std::string* why) const {
          c::non_negative(why, "zp_hf.confirm_s", confirm_s) && c::non_negative(why, "zp_hf.hold_s", hold_s);
 }
 
+bool AirdataFdiAlphaHfParams::is_valid(std::string* why) const {
+  return c::non_negative(why, "alpha_hf.vertical_gust_hf_sigma_mps", vertical_gust_hf_sigma_mps) &&
+         c::positive(why, "alpha_hf.sigmas", sigmas) && c::non_negative(why, "alpha_hf.confirm_s", confirm_s) &&
+         c::non_negative(why, "alpha_hf.hold_s", hold_s);
+}
+
 bool AirdataFdiTtMonitorParams::is_valid(std::string* why) const {
   return c::positive(why, "tt.smoothing_time_constant_s", smoothing_time_constant_s) &&
          c::positive(why, "tt.threshold_K", threshold_K) && c::non_negative(why, "tt.lag_mismatch_s", lag_mismatch_s) &&
@@ -91,6 +97,12 @@ double airdata_fdi_pressure_altitude_hf_threshold(double vgz_mps, double z_g_m, 
   const double slope = d / std::max(t_layer - d, 1.0);
   const double vz = std::isfinite(vgz_mps) ? std::abs(vgz_mps) : 0.0;
   return noise + tau_s * slope * vz;
+}
+
+double airdata_fdi_alpha_hf_threshold(double predicted_sigma_rad, double tas_mps, const AirdataFdiAlphaHfParams& p) {
+  const double noise = std::isfinite(predicted_sigma_rad) ? std::max(predicted_sigma_rad, 0.0) : 0.0;
+  const double gust = std::isfinite(tas_mps) && tas_mps > 0.0 ? p.vertical_gust_hf_sigma_mps / tas_mps : 0.0;
+  return p.sigmas * std::hypot(noise, gust);
 }
 
 double airdata_fdi_tt_threshold(double vgz_mps, const AirdataFdiTtMonitorParams& p) {

@@ -211,14 +211,47 @@ TEST(AirdataFdi, CommonAoaBiasIsIsolatedOnTable1Evidence) {
   wp.faults.push_back({AirdataQuantity::alpha, {true, true, true}, kOn, 1e9, 0.0, 3.0 * kDegToRad});
   ScriptedWorld world(wp, 4);
   AirdataFdi fdi;
-  const Trace tr = run(fdi, world, kOn + 40.0);
+  std::array<bool, 3> signal_at_verdict{};
+  const Trace tr = run(fdi, world, kOn + 40.0, [&](const AirdataFdiInputs&, const AirdataFdiDecision& d) {
+    if (d.verdict == AirdataFdiVerdict::alpha) signal_at_verdict = d.probe_signal[kAlpha];
+  });
   ASSERT_TRUE(std::isfinite(tr.t_verdict_alpha));
   EXPECT_LT(tr.t_verdict_alpha, kOn + 10.0);
   EXPECT_EQ(tr.verdicts, 1);
+  // Every vane's own signal shows the step: one group, every vane goes.
+  EXPECT_TRUE(signal_at_verdict[0] && signal_at_verdict[1] && signal_at_verdict[2]);
   const AirdataFdiDecision& d = fdi.decision();
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(d.excluded[kAlpha][i]);
   EXPECT_FALSE(d.use_engine[kAlpha]);  // no engine AoA
   EXPECT_FALSE(d.freeze_b_cl);
+}
+
+// The same bias on vanes 1 and 2 only, with a filter whose alpha follows the vanes it uses (the
+// pair pulls it towards them, so vane minus prediction would step on the healthy vane too): the
+// median names alpha, each vane's own high-passed alpha names vanes 1 and 2, 3 deg (12 sigma)
+// from vane 3, which is kept throughout.
+TEST(AirdataFdi, CommonAoaBiasOnTwoVanesKeepsTheHealthyVane) {
+  ScriptedWorldParams wp;
+  wp.follow_fraction = 1.0;
+  wp.faults.push_back({AirdataQuantity::alpha, {true, true, false}, kOn, 1e9, 0.0, 3.0 * kDegToRad});
+  ScriptedWorld world(wp, 4);
+  AirdataFdi fdi;
+  std::array<bool, 3> signal_at_verdict{};
+  bool vane3_ever_out = false;
+  const Trace tr = run(fdi, world, kOn + 40.0, [&](const AirdataFdiInputs&, const AirdataFdiDecision& d) {
+    if (d.verdict == AirdataFdiVerdict::alpha) signal_at_verdict = d.probe_signal[kAlpha];
+    vane3_ever_out = vane3_ever_out || d.excluded[kAlpha][2];
+  });
+  ASSERT_TRUE(std::isfinite(tr.t_verdict_alpha));
+  EXPECT_LT(tr.t_verdict_alpha, kOn + 10.0);
+  EXPECT_EQ(tr.verdicts, 1);
+  EXPECT_TRUE(signal_at_verdict[0] && signal_at_verdict[1] && !signal_at_verdict[2]);
+  EXPECT_FALSE(vane3_ever_out);
+  const AirdataFdiDecision& d = fdi.decision();
+  EXPECT_TRUE(d.excluded[kAlpha][0]);
+  EXPECT_TRUE(d.excluded[kAlpha][1]);
+  EXPECT_FALSE(d.excluded[kAlpha][2]);
+  EXPECT_NEAR(d.t_isolated[kAlpha], tr.t_verdict_alpha, 1e-9);
 }
 
 // A common bias of +8 K on the three TAT probes: the Tt monitor against the engine's Tt isolates

@@ -77,6 +77,17 @@ TEST(AirdataFdiThresholds, TtThresholdAdaptsToVerticalSpeed) {
   EXPECT_NEAR(airdata_fdi_tt_threshold(-10.0, p), 4.0 + 5.0 * 0.0098 * 10.0, 1e-12);
 }
 
+// The per-vane signal's threshold: n hypot(sigma, w_g / V), by hand at 0.1 deg and 100 m/s; with
+// no airspeed, the noise term alone.
+TEST(AirdataFdiThresholds, AlphaHfThresholdIsNoiseAndGustsInQuadrature) {
+  const AirdataFdiAlphaHfParams p;  // 1 m/s, 3 sigma
+  const double sigma = 0.1 * kDegToRad, gust = 1.0 / 100.0;
+  EXPECT_NEAR(airdata_fdi_alpha_hf_threshold(sigma, 100.0, p), 3.0 * std::sqrt(sigma * sigma + gust * gust), 1e-15);
+  EXPECT_NEAR(airdata_fdi_alpha_hf_threshold(sigma, std::nan(""), p), 3.0 * sigma, 1e-15);
+  // Faster: the same gust is a smaller angle.
+  EXPECT_LT(airdata_fdi_alpha_hf_threshold(sigma, 250.0, p), airdata_fdi_alpha_hf_threshold(sigma, 100.0, p));
+}
+
 // The turbulence term's derivation: a first-order high-pass at omega_c passes the fraction
 // omega_b / (omega_b + omega_c) of a Dryden u variance (Phi ~ 1 / (1 + (omega / omega_b)^2)).
 // Checked by quadrature of Phi |H|^2 against Phi.
@@ -123,6 +134,10 @@ TEST(AirdataFdiThresholds, ParamsValidation) {
   all.tt.smoothing_time_constant_s = 0.0;
   EXPECT_FALSE(all.is_valid(&why));
   EXPECT_EQ(why, "tt.smoothing_time_constant_s must be a positive number, got 0");
+  all = {};
+  all.alpha_hf.sigmas = 0.0;
+  EXPECT_FALSE(all.is_valid(&why));
+  EXPECT_EQ(why, "alpha_hf.sigmas must be a positive number, got 0");
   all = {};
   all.slope.slow_build_up_time_constants = 0.0;
   EXPECT_FALSE(all.is_valid(&why));

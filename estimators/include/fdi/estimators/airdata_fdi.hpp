@@ -94,8 +94,9 @@ struct AirdataFdiDecision {
   // estimator's SensorStatus records.
   std::array<std::array<double, kAirdataProbeCount>, kAirdataQuantityCount> probe_score{};
   std::array<std::array<double, kAirdataProbeCount>, kAirdataQuantityCount> probe_threshold{};
-  // Per probe of Ps and Pt: its own signal indicator (I_PS's z_P - z_G, I_PT's Mach with the
-  // consolidated Ps, from that probe alone), which picks the probes to exclude at an isolation.
+  // Per probe of alpha, Ps and Pt: its own signal indicator (I_PS's z_P - z_G, I_PT's Mach with
+  // the consolidated Ps, from that probe alone; vane minus the predicted alpha), which picks the
+  // probes to exclude at an isolation.
   std::array<std::array<bool, kAirdataProbeCount>, kAirdataQuantityCount> probe_signal{};
 
   // Added by the FDI side (for output, plots and the scenario's report).
@@ -147,7 +148,7 @@ class AirdataFdi {
 
   // Each sampled indicator's signal goes through a 3-sample median (single-sample spikes) first.
   AirdataFdiHfIndicator mach_hf_, zp_hf_;  // I_PT, I_PS on the consolidated probes
-  std::array<AirdataFdiHfIndicator, kAirdataProbeCount> ps_probe_hf_, pt_probe_hf_;  // per probe
+  std::array<AirdataFdiHfIndicator, kAirdataProbeCount> ps_probe_hf_, pt_probe_hf_, alpha_probe_hf_;  // per probe
   Median3Filter tt_difference_median_;
   HighPassFilter ground_speed_hp_;
   PseudoDerivative b_cl_slope_;

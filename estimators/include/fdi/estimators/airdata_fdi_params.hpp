@@ -35,6 +35,7 @@ struct AirdataFdiParams {
   AirdataFdiMachHfParams mach_hf;             // I_PT (section 3.3, Fig. 4)
   AirdataFdiPressureAltitudeHfParams zp_hf;   // I_PS (section 3.3, Fig. 5)
   AirdataFdiTtMonitorParams tt;               // Tt against the engine's (section 3.3)
+  AirdataFdiAlphaHfParams alpha_hf;           // per-vane signal, picks the vanes an alpha isolation excludes
   AirdataFdiResidualParams residuals;         // eqs. (9)-(10), Table 1 (section 3.2)
   AirdataFdiSchemeParams scheme;              // Fig. 3
   AirdataFdiProbeParams probes;               // probe selection, re-admission (section 4)

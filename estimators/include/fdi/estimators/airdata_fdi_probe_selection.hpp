@@ -23,8 +23,8 @@ struct AirdataFdiProbeParams {
   // on-board consolidation does, with the estimate as the tie-break). Its quantity's indicators,
   // computed on the median, do not see a single faulty probe.
   bool exclude_minority = true;
-  // At an isolation of Ps or Pt, exclude only the probes whose own signal shows the fault when
-  // the signals and values split the probes into two groups (airdata_fdi_probes_to_isolate);
+  // At an isolation of alpha, Ps or Pt, exclude only the probes whose own signal shows the fault
+  // when the signals and values split the probes into two groups (airdata_fdi_probes_to_isolate);
   // false: every probe of the quantity, the healthy ones re-admitted by the comparison later.
   bool isolate_by_own_signal = true;
   // Debounce of that exclusion: longer than one 2 Hz Tt sample (0.5 s), so that a single
@@ -74,7 +74,7 @@ bool airdata_fdi_minority_disagrees(const std::array<double, kAirdataProbeCount>
 // computed on the consolidated value, which the median hands to a faulty pair: they name the
 // quantity, not the probes; and the filter's estimate has been pulled towards that pair, so the
 // comparison with it may point at the healthy probe. The same signal built from each probe alone
-// (`own_signal`: its z_P - z_G or Mach, high-passed, against the same threshold) depends neither
+// (`own_signal`: its z_P - z_G or Mach, or a vane's own alpha, high-passed) depends neither
 // on the other probes nor on the estimate; near its threshold, though, it is up on some probes of
 // a fault common to all and not on others. So the probes in use whose own signal shows the fault
 // are excluded alone only when every probe in use whose signal is quiet also disagrees with every

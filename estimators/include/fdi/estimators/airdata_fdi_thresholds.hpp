@@ -126,6 +126,30 @@ double airdata_fdi_pressure_altitude_hf_threshold(double vgz_mps, double z_g_m, 
                                                   double p_static_Pa, double T_static_K, double tau_s,
                                                   const AirdataFdiPressureAltitudeHfParams& p);
 
+// The per-vane signal that says, at an isolation of alpha, which vanes carry the fault (no
+// indicator of the paper: the AoA is isolated by elimination and Table 1): each vane's own alpha,
+// high-passed. Healthy, it holds the vane noise (bounded by the filter's predicted_sigma, which
+// the filter builds from the budget's vane noise, 0.1 deg, plus its own uncertainty) and the
+// aircraft's alpha changes above the cut-off: vertical gusts (alpha = w_g / V) and manoeuvres.
+// Both move the three vanes alike, so at worst every vane's signal is up and the isolation
+// excludes them all (airdata_fdi_probes_to_isolate); the threshold keeps the gusts' share quiet.
+struct AirdataFdiAlphaHfParams {
+  // MIL-F-8785C light turbulence: sigma_w ~1 m/s at low altitude (sigma_w = sigma_u above
+  // 2000 ft); the Dryden w spectrum (L_w = h below 1000 ft) puts most of it above 0.05 Hz.
+  double vertical_gust_hf_sigma_mps = 1.0;
+  double sigmas = 3.0;
+  // Debounce as I_PT's: 0.3 s (five 16 Hz vane samples), held 10 s to bridge the detection lag.
+  double confirm_s = 0.3;
+  double hold_s = 10.0;
+
+  bool is_valid(std::string* why) const;
+};
+
+// Its threshold, in rad: n hypot(sigma, gust / V), predicted_sigma_rad the filter's sigma of
+// (vane - prediction), tas_mps the true airspeed (a NaN or non-positive airspeed leaves the gust
+// term out).
+double airdata_fdi_alpha_hf_threshold(double predicted_sigma_rad, double tas_mps, const AirdataFdiAlphaHfParams& p);
+
 // Tt against the engine's Tt (section 3.3, first paragraph).
 struct AirdataFdiTtMonitorParams {
   // The difference is low-passed first: the engine's Tt is a noisier, slower sensor.
