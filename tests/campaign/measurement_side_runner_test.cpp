@@ -22,6 +22,7 @@
 #include "fdi/campaign/flight_truth.hpp"
 #include "fdi/campaign/loaded_campaign.hpp"
 #include "fdi/models/constants.hpp"
+#include "numeric_csv.hpp"
 #include "test_support.hpp"
 
 namespace fdi {
@@ -29,32 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  int column(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-};
-
-Csv parse_csv(const std::string& text) {
-  Csv c;
-  std::istringstream in(text);
-  std::string line, cell;
-  std::getline(in, line);
-  std::istringstream h(line);
-  while (std::getline(h, cell, ',')) c.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream r(line);
-    while (std::getline(r, cell, ',')) row.push_back(cell.empty() ? std::nan("") : std::stod(cell));
-    c.rows.push_back(row);
-  }
-  return c;
-}
 
 class MeasurementSide : public ::testing::Test {
  protected:
@@ -113,7 +88,7 @@ TEST_F(MeasurementSide, DispersedSensorsAndFaultsAreTheSamplesAndReachTheFrames)
   EXPECT_EQ(runs[1].parameters_json, runs[0].parameters_json);
   // The scored onset is the dispersed one.
   for (const auto& e : runs[0].estimators) EXPECT_EQ(nlohmann::json::parse(e.score_json).at("t_onset_s"), onset);
-  const Csv faulty = parse_csv(runs[0].history_csv), free = parse_csv(runs[1].history_csv);
+  const test::NumericCsv faulty = test::parse_numeric_csv(runs[0].history_csv), free = test::parse_numeric_csv(runs[1].history_csv);
   ASSERT_EQ(faulty.rows.size(), free.rows.size());
   ASSERT_GT(faulty.rows.size(), 3000u);
   const int a1 = faulty.column("alpha_1"), truth = faulty.column("truth_alpha");
@@ -188,7 +163,7 @@ TEST_F(MeasurementSide, RecordedFramesRunWithFaultsAndWithoutEstimationErrors) {
   EXPECT_TRUE(aekf.detected);
   EXPECT_FALSE(aekf.false_alarm);
   // The history has the frames and the estimators' columns; the truth columns are empty.
-  const Csv h = parse_csv(recorded[0].history_csv);
+  const test::NumericCsv h = test::parse_numeric_csv(recorded[0].history_csv);
   ASSERT_FALSE(h.rows.empty());
   EXPECT_TRUE(std::isnan(h.rows[10][h.column("truth_alpha")]));
   EXPECT_FALSE(std::isnan(h.rows[10][h.column("alpha_1")]));

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "numeric_csv.hpp"
 #include "fdi/campaign/results_store.hpp"
 
 namespace {
@@ -172,31 +173,6 @@ TEST_F(CampaignCli, InterruptedCommitsTheFinishedRunsAndExitsWithOne) {
   EXPECT_EQ(digest(db), reference());
 }
 
-// Reads a CSV of numbers (nan for an empty cell) with its header.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  int column(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    return -1;
-  }
-};
-Csv parse_csv(const std::string& text) {
-  Csv c;
-  std::istringstream in(text);
-  std::string line, cell;
-  std::getline(in, line);
-  std::istringstream h(line);
-  while (std::getline(h, cell, ',')) c.header.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::istringstream r(line);
-    while (std::getline(r, cell, ',')) row.push_back(cell.empty() ? std::nan("") : std::stod(cell));
-    c.rows.push_back(row);
-  }
-  return c;
-}
 
 // The score JSON writes NaN and infinities as "nan", "inf", "-inf".
 double json_number(const nlohmann::json& j) { return j.is_string() ? std::stod(j.get<std::string>()) : j.get<double>(); }
@@ -220,7 +196,7 @@ TEST_F(CampaignCli, ReplayRerunsARunExactly) {
   r = run({"replay", db, without->run_key, "--out", b.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("the replayed scores equal the stored ones"), std::string::npos) << r.err;
-  const Csv h = parse_csv(fdi::test::file_text(b));
+  const fdi::test::NumericCsv h = fdi::test::parse_numeric_csv(fdi::test::file_text(b));
   ASSERT_GT(h.rows.size(), 900u);
   // Truth, frames and every estimator's outputs, on every air-data channel: t, the truth of
   // V_tas, alpha, beta, CAS, Mach, Ps, Pt and Tt, their 3 x 8 sensors, then 8 channels x

@@ -32,10 +32,8 @@ inline std::string file_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-// fdibench with `args`; stderr goes through `err_file` (any scratch path).
-inline CliResult run_fdibench(const std::vector<std::string>& args, const std::filesystem::path& err_file) {
-  std::string cmd = shell_quote(fdibench_binary());
-  for (const auto& a : args) cmd += ' ' + shell_quote(a);
+// Runs the shell command `cmd` (stderr to `err_file`): exit code, stdout, and that file's text.
+inline CliResult run_shell(std::string cmd, const std::filesystem::path& err_file) {
   cmd += " 2>" + shell_quote(err_file.string());
   CliResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
@@ -47,6 +45,23 @@ inline CliResult run_fdibench(const std::vector<std::string>& args, const std::f
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = file_text(err_file);
   return r;
+}
+
+// fdibench with `args`; stderr goes through `err_file` (any scratch path).
+inline CliResult run_fdibench(const std::vector<std::string>& args, const std::filesystem::path& err_file) {
+  std::string cmd = shell_quote(fdibench_binary());
+  for (const auto& a : args) cmd += ' ' + shell_quote(a);
+  return run_shell(cmd, err_file);
+}
+
+// The same with `env`, a list of NAME=value set for this run only.
+inline CliResult run_fdibench_with_env(const std::vector<std::string>& env, const std::vector<std::string>& args,
+                                       const std::filesystem::path& err_file) {
+  std::string cmd = "env";
+  for (const auto& e : env) cmd += ' ' + shell_quote(e);
+  cmd += ' ' + shell_quote(fdibench_binary());
+  for (const auto& a : args) cmd += ' ' + shell_quote(a);
+  return run_shell(cmd, err_file);
 }
 
 }  // namespace fdi::test

@@ -1,8 +1,7 @@
 #pragma once
 // The database of the small test campaign (tests/data/campaigns/small.yaml: 6 cruise samples x
 // seed-000 case 3 and fault-free x aekf, ekf, voter, one stored history per fault case), written
-// by `fdibench run` as a user runs it, for the tests of the commands that read databases; and
-// fdibench run with extra environment variables.
+// by `fdibench run` as a user runs it, for the tests of the commands that read databases.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -13,28 +12,6 @@
 #include "cli/cli_runner.hpp"
 
 namespace fdi::test {
-
-// `env` is a list of NAME=value set for this run only.
-inline CliResult run_fdibench_with_env(const std::vector<std::string>& env, const std::vector<std::string>& args,
-                                       const std::filesystem::path& err_file) {
-  std::vector<std::string> all;
-  for (const auto& e : env) all.push_back(e);
-  all.push_back(fdibench_binary());
-  all.insert(all.end(), args.begin(), args.end());
-  std::string cmd = "env";
-  for (const auto& a : all) cmd += ' ' + shell_quote(a);
-  cmd += " 2>" + shell_quote(err_file.string());
-  CliResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = file_text(err_file);
-  return r;
-}
 
 // Runs the small campaign into dir/small.db; returns its path ("" and a test failure if it fails).
 inline std::string small_campaign_db(const std::filesystem::path& dir) {
