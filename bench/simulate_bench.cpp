@@ -148,6 +148,27 @@ void BM_approach(benchmark::State& state, Method method, Restarts restarts) {
   set_accuracy_counters(state, tr, ref);
 }
 
+// Times `eval(ydot, out)`, one right-hand-side evaluation (out: a TruthSample to fill with
+// `truth`, else null), and reports evaluations per CPU second; a failed evaluation is an error.
+template <class Eval>
+void time_rhs(benchmark::State& state, std::size_t size, bool truth, Eval eval) {
+  std::vector<double> ydot(size);
+  fdi::TruthSample sample;
+  fdi::TruthSample* out = truth ? &sample : nullptr;
+  fdi::RhsStatus status = fdi::RhsStatus::ok;
+  for (auto _ : state) {
+    status = eval(ydot, out);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(ydot.data());
+    benchmark::DoNotOptimize(sample);
+    benchmark::ClobberMemory();
+  }
+  if (status != fdi::RhsStatus::ok)
+    state.SkipWithError((std::string("rhs failed: ") + fdi::to_string(status)).c_str());
+  state.counters["evals_per_cpu_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // One evaluation of the aircraft's 6-DOF right-hand side at the trimmed state under the trim
 // commands; with `truth`, the call also fills a TruthSample (simulate() does that once per sample).
 void BM_rigid_body_rhs(benchmark::State& state, bool truth) {
@@ -158,24 +179,11 @@ void BM_rigid_body_rhs(benchmark::State& state, bool truth) {
   }
   const fdi::PreparedFlight& f = *loaded.flight;
   const std::vector<double>& y = f.trim.state;
-  std::vector<double> ydot(y.size());
-  fdi::TruthSample sample;
-  fdi::TruthSample* out = truth ? &sample : nullptr;
-  double t = 0.0;
-  fdi::RhsStatus status = fdi::RhsStatus::ok;
-  for (auto _ : state) {
+  const double t = 0.0;
+  time_rhs(state, y.size(), truth, [&](std::vector<double>& ydot, fdi::TruthSample* out) {
     benchmark::DoNotOptimize(t);
-    status = fdi::rigid_body_derivative(*f.aircraft, f.setup.environment, t, y, f.trim.commands,
-                                        ydot, out);
-    benchmark::DoNotOptimize(status);
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::DoNotOptimize(sample);
-    benchmark::ClobberMemory();
-  }
-  if (status != fdi::RhsStatus::ok)
-    state.SkipWithError((std::string("rhs failed: ") + fdi::to_string(status)).c_str());
-  state.counters["evals_per_cpu_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    return fdi::rigid_body_derivative(*f.aircraft, f.setup.environment, t, y, f.trim.commands, ydot, out);
+  });
 }
 
 // What the integrators actually call: the whole flight's right-hand side (the aircraft and the
@@ -189,20 +197,11 @@ void BM_flight_rhs(benchmark::State& state) {
   const fdi::SimulationSetup& s = loaded.flight->setup;
   const fdi::FlightModel model = fdi::make_flight_model(*s.aircraft, s.environment, *s.commands);
   const std::vector<double>& y = s.initial_state;
-  std::vector<double> ydot(y.size());
-  double t = 1.0;
-  fdi::RhsStatus status = fdi::RhsStatus::ok;
-  for (auto _ : state) {
+  const double t = 1.0;
+  time_rhs(state, y.size(), false, [&](std::vector<double>& ydot, fdi::TruthSample* out) {
     benchmark::DoNotOptimize(t);
-    status = fdi::flight_derivative(model, t, t, y, ydot, nullptr);
-    benchmark::DoNotOptimize(status);
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  }
-  if (status != fdi::RhsStatus::ok)
-    state.SkipWithError((std::string("rhs failed: ") + fdi::to_string(status)).c_str());
-  state.counters["evals_per_cpu_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    return fdi::flight_derivative(model, t, t, y, ydot, out);
+  });
 }
 
 // The whole-envelope target: scenarios/flights/cruise.yaml (B747, Mach 0.8, 35 000 ft, autopilot)
@@ -318,23 +317,11 @@ void BM_cruise_rhs(benchmark::State& state, bool truth) {
   const fdi::SimulationSetup& s = p.flight->setup;
   const fdi::FlightModel model = fdi::make_flight_model(*s.aircraft, s.environment, *s.commands);
   const std::vector<double>& y = s.initial_state;
-  std::vector<double> ydot(y.size());
-  fdi::TruthSample sample;
-  fdi::TruthSample* out = truth ? &sample : nullptr;
-  double t = 1.0;
-  fdi::RhsStatus status = fdi::RhsStatus::ok;
-  for (auto _ : state) {
+  const double t = 1.0;
+  time_rhs(state, y.size(), truth, [&](std::vector<double>& ydot, fdi::TruthSample* out) {
     benchmark::DoNotOptimize(t);
-    status = fdi::flight_derivative(model, t, t, y, ydot, out);
-    benchmark::DoNotOptimize(status);
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::DoNotOptimize(sample);
-    benchmark::ClobberMemory();
-  }
-  if (status != fdi::RhsStatus::ok)
-    state.SkipWithError((std::string("rhs failed: ") + fdi::to_string(status)).c_str());
-  state.counters["evals_per_cpu_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    return fdi::flight_derivative(model, t, t, y, ydot, out);
+  });
 }
 
 // One evaluation of the cruise flight's turbulence field (moderate, 35 000 ft), from its tables
