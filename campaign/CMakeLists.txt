@@ -1,5 +1,5 @@
 # The campaign engine, one library per room (docs/design-notes.md). A room links only the rooms
-# below it, bottom first: parsing <- recorded <- sampling <- config <- store <- runner; every room
+# below it, bottom first: parsing <- recorded <- sampling <- config <- store <- runner <- plots; every room
 # may use models, estimators and analysis. tests/architecture/ checks the includes the same way.
 function(fdi_room room)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/src/*.cpp)
@@ -26,6 +26,9 @@ target_link_libraries(fdi_store PUBLIC fdi_analysis PRIVATE fdi_parsing nlohmann
 fdi_room(runner)
 target_link_libraries(fdi_runner PUBLIC fdi_config fdi_store
   PRIVATE fdi_analysis nlohmann_json::nlohmann_json TBB::tbb)
+
+# Finding the figures' scripts and a python3 with matplotlib, and running them; it needs no other room.
+fdi_room(plots)
 
 # Every room, for the test suites and benchmarks that exercise the engine as a whole.
 add_library(fdi_campaign INTERFACE)

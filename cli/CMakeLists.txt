@@ -5,5 +5,5 @@ configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.
 file(GLOB_RECURSE fdi_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(fdibench ${fdi_cli_sources})
 target_include_directories(fdibench PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fdibench PRIVATE fdi_runner fdi_store fdi_config fdi_recorded fdi_parsing fdi_analysis
+target_link_libraries(fdibench PRIVATE fdi_plots fdi_runner fdi_store fdi_config fdi_recorded fdi_parsing fdi_analysis
   fdi_estimators fdi_models CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -6,7 +6,7 @@
 set -u
 root=${1:?usage: check_arrows.sh SOURCE_DIR}
 # Bottom first; a room may include the rooms left of it.
-rooms=(models estimators analysis parsing recorded sampling config store runner cli)
+rooms=(models estimators analysis parsing recorded sampling config store runner plots cli)
 order="${rooms[*]}"
 order=${order// / <- }
 

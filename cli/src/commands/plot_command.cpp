@@ -1,15 +1,8 @@
 // fdibench plot history|dtp|tuning|estimation: the figures of analysis/plots/*.py (matplotlib,
 // PNG by default), fed with what fdibench writes: a replayed run's CSV, the per-run outcomes of a
-// database, the tuning sweep, the estimation-error table (Alcalay et al. Figs. 6-7). The scripts are found through FDIBENCH_PLOTS_DIR, beside the
-// executable (../share/fdibench/plots, an installed layout) or in the source tree this file was
-// compiled from; the
-// interpreter is FDIBENCH_PYTHON, else the first of python3 (PATH) and /usr/bin/python3 that
-// imports matplotlib.
-#include <fcntl.h>
+// database, the tuning sweep, the estimation-error table (Alcalay et al. Figs. 6-7). The scripts and
+// their interpreter are found as fdi/plots/plot_scripts.hpp says.
 #include <fmt/format.h>
-#include <fmt/ranges.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -20,16 +13,15 @@
 #include <memory>
 #include <optional>
 
-#include "fdi/analysis/csv_field.hpp"
 #include "fdi/analysis/estimation_table.hpp"
+#include "fdi/analysis/outcomes_csv.hpp"
 #include "fdi/analysis/tuning_writers.hpp"
 #include "commands.hpp"
 #include "fdi/models/constants.hpp"
+#include "fdi/plots/plot_scripts.hpp"
 #include "fdi/store/report.hpp"
 #include "fdi/store/score_json.hpp"
 #include "fdi/store/tuning_runs.hpp"
-
-extern char** environ;
 
 namespace fdi::cli {
 namespace {
@@ -42,82 +34,15 @@ struct PlotError {
   int exit_code = kExitFailure;
 };
 
-std::vector<fs::path> script_dirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("FDIBENCH_PLOTS_DIR"); env && *env) dirs.emplace_back(env);
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "share" / "fdibench" / "plots");
-  // The source tree, baked in at build time: __FILE__ is cli/src/commands/plot_command.cpp,
-  // absolute or relative to the build tree's top, where the compiler runs (fdibench is
-  // BUILD/cli/fdibench).
-  fs::path source(__FILE__);
-  if (source.is_relative() && !ec) source = exe.parent_path().parent_path() / source;
-  dirs.push_back((source.parent_path() / ".." / ".." / ".." / "analysis" / "plots").lexically_normal());
-  return dirs;
-}
-
-fs::path find_script(const std::string& name) {
-  std::string tried;
-  for (const fs::path& d : script_dirs()) {
-    if (fs::exists(d / name)) return d / name;
-    tried += (tried.empty() ? "" : ", ") + d.string();
-  }
-  throw PlotError{fmt::format("plot script {} not found in {} (FDIBENCH_PLOTS_DIR names the folder analysis/plots)",
-                              name, tried)};
-}
-
-// Runs argv[0] (looked up in PATH) and waits; nullopt when it cannot be started.
-std::optional<int> run_program(const std::vector<std::string>& args, bool quiet) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet) {
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  }
-  std::cout.flush();
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return std::nullopt;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return std::nullopt;
-  if (!WIFEXITED(status)) return 127;
-  return WEXITSTATUS(status);
-}
-
-std::string python_with_matplotlib() {
-  std::vector<std::string> candidates;
-  if (const char* env = std::getenv("FDIBENCH_PYTHON"); env && *env) {
-    candidates.emplace_back(env);
-  } else {
-    candidates = {"python3", "/usr/bin/python3"};
-  }
-  std::string found_without;  // interpreters that run but lack matplotlib
-  for (const std::string& py : candidates) {
-    const auto rc = run_program({py, "-c", "import matplotlib"}, true);
-    if (rc && *rc == 0) return py;
-    if (rc) found_without += (found_without.empty() ? "" : ", ") + py;
-  }
-  if (found_without.empty())
-    throw PlotError{fmt::format("no python3 found (tried {}); the plots need python3 with matplotlib: `make deps` "
-                                "installs python3-matplotlib, FDIBENCH_PYTHON names another interpreter",
-                                fmt::join(candidates, ", "))};
-  throw PlotError{fmt::format("matplotlib is not installed for {}; `make deps` installs python3-matplotlib, "
-                              "FDIBENCH_PYTHON names another interpreter",
-                              found_without)};
-}
-
+// Runs analysis/plots/SCRIPT (plot_scripts.hpp) and turns its status into the command's exit code.
 int run_script(const std::string& script, const std::vector<std::string>& args) {
-  // -B: no __pycache__ beside the scripts (the source tree).
-  std::vector<std::string> argv = {python_with_matplotlib(), "-B", find_script(script).string()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const auto rc = run_program(argv, false);
-  if (!rc) throw PlotError{"cannot start " + argv[0]};
-  return *rc == 0 ? kExitOk : *rc == 2 ? kExitUsage : kExitFailure;
+  int rc = 0;
+  try {
+    rc = run_plot_script(script, args);
+  } catch (const PlotScriptError& e) {
+    throw PlotError{e.what()};
+  }
+  return rc == 0 ? kExitOk : rc == 2 ? kExitUsage : kExitFailure;
 }
 
 void write_text(const fs::path& path, const std::string& text) {
@@ -140,23 +65,6 @@ struct ScratchFile {
 std::string default_out(const std::string& input, const std::string& suffix) {
   fs::path p(input);
   return (p.parent_path() / (p.stem().string() + suffix)).string();
-}
-
-bool selects(const std::string& request, const std::string& name) {
-  return request.empty() || name == request || estimator_base_name(name) == request;
-}
-
-// The per-run outcomes the report's tables are made of, one line per run and estimator.
-std::string outcomes_csv(const ResultsStore& store, const std::string& estimator) {
-  std::string out = "fault_case,estimator,failed,detected,missed,late,exact,dtp\n";
-  for (const RunRecord& r : analysis_records(store)) {
-    if (!selects(estimator, r.estimator)) continue;
-    const RunOutcome& o = r.outcome;
-    out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_field(r.fault_case), csv_field(r.estimator), r.failed ? 1 : 0,
-                       !r.failed && o.detected ? 1 : 0, !r.failed && o.missed ? 1 : 0, !r.failed && o.late ? 1 : 0,
-                       o.exact ? 1 : 0, !r.failed && std::isfinite(o.dtp) ? fmt::format("{}", o.dtp) : "");
-  }
-  return out;
 }
 
 struct HistoryOptions {
@@ -210,7 +118,7 @@ int plot_estimation(const EstimationOptions& o) {
   const ResultsStore store(o.db, ResultsStore::Mode::read);
   std::vector<EstimationRow> rows = estimation_table(estimation_records(store), p);
   if (!o.estimator.empty()) {
-    std::erase_if(rows, [&](const EstimationRow& r) { return !selects(o.estimator, r.estimator); });
+    std::erase_if(rows, [&](const EstimationRow& r) { return !selects_estimator(o.estimator, r.estimator); });
     if (rows.empty()) throw PlotError{fmt::format("no fault run of estimator '{}' in {}", o.estimator, o.db), kExitUsage};
   }
   if (rows.empty()) throw PlotError{fmt::format("{} has no fault run to draw", o.db)};
@@ -299,7 +207,7 @@ Command add_plot_command(CLI::App& app) {
         const ResultsStore store(o->dtp_db, ResultsStore::Mode::read);
         ScratchFile scratch(".csv");
         const fs::path csv = o->dtp_csv.empty() ? scratch.path : fs::path(o->dtp_csv);
-        write_text(csv, outcomes_csv(store, o->dtp_estimator));
+        write_text(csv, outcomes_csv(analysis_records(store), o->dtp_estimator));
         return run_script("dtp_distribution.py",
                           {csv.string(), "--out", o->dtp_out.empty() ? default_out(o->dtp_db, "-dtp.png") : o->dtp_out});
       }

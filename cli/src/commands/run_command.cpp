@@ -14,6 +14,7 @@
 #include "fdi/runner/campaign_runner.hpp"
 #include "commands.hpp"
 #include "fdi/runner/loaded_campaign.hpp"
+#include "fdi/runner/replay.hpp"
 #include "fdi/config/parameters.hpp"
 #include "fdi/store/report.hpp"
 #include "fdi/store/utc_time.hpp"
@@ -235,38 +236,23 @@ Command add_replay_command(CLI::App& app) {
       "differ (the CSV is written all the same).");
   return [o]() -> int {
     const ResultsStore store(o->db, ResultsStore::Mode::read);
-    const LoadedCampaign c = load_campaign(store.meta().campaign_file);
-    if (campaign_hash(c.resolved_text) != store.meta().hash) {
+    const Replay replay = replay_run(store, o->run);
+    if (replay.status == Replay::Status::campaign_changed) {
       std::cerr << fmt::format("error: {} (or a file it names) has changed since {} was written; replay needs the same files\n",
                                store.meta().campaign_file, o->db);
       return kExitFailure;
     }
-    const RunTable t = build_run_table(c.spec);
-    int index = -1;
-    for (int i = 0; i < static_cast<int>(t.runs.size()); ++i)
-      if (t.run_key(static_cast<std::size_t>(i)) == o->run) index = i;
-    if (index < 0) {
+    if (replay.status == Replay::Status::no_such_run) {
       std::cerr << "error: no run '" << o->run << "' in this campaign (fdibench list " << o->db << " --runs)\n";
       return kExitUsage;
     }
-    const auto records = run_flight_sample(c, t, t.runs[index].sample, {index}, [](const RunEntry&) { return true; });
-    const StoredRun& r = records.front();
+    const StoredRun& r = replay.run;
     if (!r.ok) {
       std::cerr << "error: the run failed: " << r.error << '\n';
       return kExitFailure;
     }
-    // The replay is the stored run or it says so: every estimator's score, and the history when
-    // the campaign stored one, compared bit for bit.
     const auto stored = store.run(o->run);
-    std::string differs;
-    if (stored) {
-      if (stored->estimators.size() != r.estimators.size()) differs = "estimators";
-      for (std::size_t i = 0; differs.empty() && i < r.estimators.size(); ++i)
-        if (stored->estimators[i].estimator != r.estimators[i].estimator ||
-            stored->estimators[i].score_json != r.estimators[i].score_json)
-          differs = "score of " + r.estimators[i].estimator;
-      if (differs.empty() && !stored->history_csv.empty() && stored->history_csv != r.history_csv) differs = "history";
-    }
+    const std::string differs = stored ? replay_difference(*stored, r) : "";
     const std::filesystem::path p(o->out);
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
     std::ofstream f(o->out);
