@@ -147,7 +147,7 @@ TEST_F(DispersedParameters, EveryFaultCaseOfASampleHasTheSameSensors) {
 // a dispersed lift slope stays the truth's alone, for Alcalay et al.'s b_CL to absorb.
 TEST_F(DispersedParameters, EstimatorsKnowTheRunsMassButNotItsDispersedAerodynamics) {
   const FlightSampleBuild b = build({{"mass_kg", 265000.0}, {"cl_alpha_scale", 1.1}});
-  const AircraftParams known = b.estimator_aircraft();
+  const AircraftParams known = b.estimator_knowledge().aircraft;
   EXPECT_EQ(known.mass_kg, 265000.0);
   EXPECT_NE(b.nominal.flight.aircraft.mass_kg, 265000.0);
   // The lift slope of each model over alpha 3-5 deg at M 0.8.

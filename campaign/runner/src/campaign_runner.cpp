@@ -22,8 +22,8 @@
 
 #include "fdi/analysis/run_scorer.hpp"
 #include "fdi/config/parameters.hpp"
-#include "fdi/models/sensors/error_budget.hpp"
 #include "fdi/recorded/estimate_csv.hpp"
+#include "fdi/runner/estimator_bank.hpp"
 #include "fdi/runner/flight_sample_build.hpp"
 #include "fdi/runner/flight_truth.hpp"
 #include "fdi/runner/progress.hpp"
@@ -105,13 +105,11 @@ const std::vector<std::string>& history_columns() {
 // estimators and scorers.
 struct Lane {
   RunFrames* frames = nullptr;
-  std::vector<std::unique_ptr<Estimator>> estimators;
+  EstimatorBank estimators;  // the first frame resets them
   std::vector<RunScorer> scorers;
-  std::vector<const EstimatorOutput*> outputs;
   std::unique_ptr<std::ostringstream> history;
   std::unique_ptr<EstimateCsvWriter> writer;
   std::vector<double> leading;
-  bool first = true;  // the first frame resets the estimators
   std::string error;  // non-empty: this run failed
 };
 
@@ -123,21 +121,15 @@ ChannelValues no_truth() {
 }
 
 void step_lane(Lane& lane, const MeasurementFrame& frame, const TruthSample* truth, const ChannelValues& cv) {
-  if (lane.first) {
-    for (auto& est : lane.estimators) est->reset(frame);
-    lane.first = false;
-    return;
-  }
-  for (std::size_t i = 0; i < lane.estimators.size(); ++i) {
-    lane.outputs[i] = &lane.estimators[i]->step(frame);
-    lane.scorers[i].step(*lane.outputs[i], cv);
-  }
+  if (!lane.estimators.feed(frame)) return;
+  const std::vector<const EstimatorOutput*>& outputs = lane.estimators.outputs();
+  for (std::size_t i = 0; i < outputs.size(); ++i) lane.scorers[i].step(*outputs[i], cv);
   if (lane.writer) {
     std::size_t j = 0;
     for (const HistoryChannel& h : kHistoryChannels) lane.leading[j++] = truth ? truth->*h.truth : kNaN;
     for (const HistoryChannel& h : kHistoryChannels)
       for (int i = 0; i < kAdiruCount; ++i) lane.leading[j++] = frame(h.channel, i);
-    lane.writer->write(frame.t, lane.outputs, lane.leading);
+    lane.writer->write(frame.t, outputs, lane.leading);
   }
 }
 
@@ -174,10 +166,8 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
     FlightSampleBuild built = build_flight_sample(c, table, sample_index, runs);
     const bool recorded = has_recorded_measurements(built.inputs.flight);
     // The estimators know the nominal aircraft's geometry and sensors, not the run's dispersed
-    // ones, and the run's gross weight (FlightSampleBuild::estimator_aircraft).
-    const SensorErrorBudget budget =
-        error_budget(c.sensors, sensor_geometry(built.nominal.flight.aircraft), built.inputs.flight.rate_hz);
-    const AircraftParams known_aircraft = built.estimator_aircraft();
+    // ones, and the run's gross weight (estimator_knowledge.hpp).
+    const EstimatorKnowledge known = built.estimator_knowledge();
     std::vector<Lane> lanes(runs.size());
     for (std::size_t k = 0; k < runs.size(); ++k) {
       Lane& lane = lanes[k];
@@ -186,13 +176,12 @@ std::vector<StoredRun> run_flight_sample(const LoadedCampaign& c, const RunTable
       if (!lane.error.empty()) continue;
       try {
         const FaultTruth truth = fault_truth(built.inputs.fault_cases[k]);
-        for (const auto& spec : c.estimators) {
-          lane.estimators.push_back(build_estimator(spec, {budget, known_aircraft}));
+        lane.estimators = EstimatorBank(c.estimators, known.context());
+        for (std::size_t i = 0; i < lane.estimators.size(); ++i) {
           RunScorerParams p;
-          p.confirm_samples = lane.estimators.back()->confirm_samples();
+          p.confirm_samples = lane.estimators.estimator(i).confirm_samples();
           lane.scorers.emplace_back(truth, p);
         }
-        lane.outputs.assign(lane.estimators.size(), nullptr);
         if (keep_history && keep_history(table.runs[runs[k]])) {
           lane.history = std::make_unique<std::ostringstream>();
           lane.writer = std::make_unique<EstimateCsvWriter>(*lane.history, names, history_columns(), true);

@@ -11,11 +11,7 @@ const MeasurementFrame* RunFrames::next(const TruthSample* truth) {
   return recorded->next(recorded_frame_, recorded_faults.get()) ? &recorded_frame_ : nullptr;
 }
 
-AircraftParams FlightSampleBuild::estimator_aircraft() const {
-  AircraftParams known = nominal.flight.aircraft;
-  known.mass_kg = inputs.flight.aircraft.mass_kg;
-  return known;
-}
+EstimatorKnowledge FlightSampleBuild::estimator_knowledge() const { return fdi::estimator_knowledge(nominal, inputs); }
 
 BuiltRun FlightSampleBuild::view() const {
   BuiltRun b{&flight, &nominal, {}, {}};

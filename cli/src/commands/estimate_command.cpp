@@ -18,9 +18,10 @@
 #include "fdi/config/fault_file.hpp"
 #include "fdi/config/flight_file.hpp"
 #include "fdi/config/sensor_file.hpp"
-#include "fdi/models/sensors/error_budget.hpp"
 #include "fdi/models/sensors/sensor_suite.hpp"
 #include "fdi/recorded/estimate_csv.hpp"
+#include "fdi/runner/estimator_bank.hpp"
+#include "fdi/runner/estimator_knowledge.hpp"
 #include "fdi/runner/flight_frames.hpp"
 
 namespace fdi::cli {
@@ -111,14 +112,14 @@ Command add_estimate_command(CLI::App& app) {
     const std::uint64_t seed = o->seed.value_or(kDefaultSeed);
 
     const SensorGeometry geometry = sensor_geometry(spec.aircraft);
-    const SensorErrorBudget budget = error_budget(sensors, geometry, spec.rate_hz);
-    std::vector<std::unique_ptr<Estimator>> estimators;
+    // What run tells the estimators of an undispersed run: the flight is its own nominal.
+    const RunInputs inputs{spec, sensors, {faults}};
+    const EstimatorKnowledge known = estimator_knowledge(inputs, inputs);
     std::vector<std::string> names;
+    for (const EstimatorSpec& s : specs) names.push_back(s.name);
+    EstimatorBank estimators;
     try {
-      for (const EstimatorSpec& s : specs) {
-        estimators.push_back(build_estimator(s, {budget, spec.aircraft}));
-        names.push_back(s.name);
-      }
+      estimators = EstimatorBank(specs, known.context());
     } catch (const std::invalid_argument& e) {
       std::cerr << fmt::format("error: {}: {}\n", o->estimators, e.what());
       return kExitUsage;
@@ -133,20 +134,13 @@ Command add_estimate_command(CLI::App& app) {
       return kExitFailure;
     }
     EstimateCsvWriter writer(out, names, {}, o->air_data_channels);
-    std::vector<const EstimatorOutput*> outputs(estimators.size(), nullptr);
     long rows = 0;
-    bool first = true;
     const auto t0 = std::chrono::steady_clock::now();
     // The frames of the flight whatever its source: the sensor suite on its truth (simulated or
     // recorded), or its recorded measurements with the faults on top.
     const auto err = run_frames(flight, sensors, geometry, seed, faults, [&](const MeasurementFrame& frame) {
-      if (first) {
-        for (auto& e : estimators) e->reset(frame);
-        first = false;
-        return true;
-      }
-      for (std::size_t k = 0; k < estimators.size(); ++k) outputs[k] = &estimators[k]->step(frame);
-      writer.write(frame.t, outputs);
+      if (!estimators.feed(frame)) return true;  // the first frame initialises them
+      writer.write(frame.t, estimators.outputs());
       ++rows;
       return out.good();  // a full disk stops the flight instead of truncating silently
     });
@@ -165,7 +159,7 @@ Command add_estimate_command(CLI::App& app) {
         "estimated {:.1f} s of {} with fault case '{}' (seed {}), {} estimators, in {:.3f} s wall: {} rows -> {}\n",
         spec.duration_s, o->flight, faults.name, seed, estimators.size(), wall, rows, o->out);
     for (std::size_t k = 0; k < estimators.size(); ++k)
-      if (outputs[k]) summary += flag_summary(names[k], *outputs[k]);
+      if (const EstimatorOutput* out_k = estimators.outputs()[k]) summary += flag_summary(names[k], *out_k);
     std::cerr << summary;
     return kExitOk;
   };

@@ -4,7 +4,7 @@
 // (gravity_mps2, lever_arm_correction, rate_derivative_samples, vane_rate_correction, use_beta,
 // min_airspeed_mps) and its initial covariance (initial_sigma_wind_mps, initial_sigma_delta_isa_K,
 // initial_sigma_z_c_m, reinflate_on_exclusion), and fdi: {enabled (false: the FDI logic's indicators are computed, nothing is
-// excluded), isolate_by_own_signal (false: an isolation excludes every probe of the quantity)}. Built on the run's sensor budget and the NOMINAL aircraft (its lift model) with the run's gross weight (FlightSampleBuild::estimator_aircraft).
+// excluded), isolate_by_own_signal (false: an isolation excludes every probe of the quantity)}. Built on the run's sensor budget and the NOMINAL aircraft (its lift model) with the run's gross weight (fdi/runner/estimator_knowledge.hpp).
 #include <memory>
 #include <string>
 #include <vector>

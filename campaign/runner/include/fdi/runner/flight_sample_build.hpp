@@ -11,6 +11,7 @@
 #include "fdi/config/parameters.hpp"
 #include "fdi/models/sensors/sensor_suite.hpp"
 #include "fdi/recorded/recorded_measurements.hpp"
+#include "fdi/runner/estimator_knowledge.hpp"
 #include "fdi/runner/loaded_campaign.hpp"
 #include "fdi/runner/run_table.hpp"
 
@@ -39,11 +40,8 @@ struct FlightSampleBuild {
   std::vector<RunFrames> runs;  // in the order of `runs`
 
   BuiltRun view() const;
-  // What the estimators are told of the aircraft: the nominal model (aerodynamics, geometry; the
-  // run's dispersed coefficients stay unknown to them: Alcalay et al.'s b_CL absorbs the difference)
-  // with the run's gross weight, which a real aircraft's FMS knows from its weight and balance
-  // (Alcalay et al. eq. (5) divides the lift by it; J_CL budgets a 2 % weight error, docs/airdata-fdi.md).
-  AircraftParams estimator_aircraft() const;
+  // What the estimators of the sample's runs are told (estimator_knowledge.hpp).
+  EstimatorKnowledge estimator_knowledge() const;
 };
 
 // The sample's inputs, nominal and dispersed (no simulation built yet).
