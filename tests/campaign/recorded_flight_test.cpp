@@ -139,7 +139,7 @@ using CsvTableTest = TempDir;
 
 TEST_F(CsvTableTest, ReadsNumbersWithSignsExponentsSpacesAndCrLf) {
   const std::string path = write("a.csv", "t,\"x\",skipped\r\n0, +1.5e2 ,abc\r\n0.5,-2E-3,\r\n\n\n");
-  const CsvTable csv(path);
+  const CsvReader csv(path);
   ASSERT_EQ(csv.header().size(), 3u);
   ASSERT_TRUE(csv.find("x").has_value());
   EXPECT_FALSE(csv.find("y").has_value());
@@ -153,7 +153,7 @@ TEST_F(CsvTableTest, ReadsNumbersWithSignsExponentsSpacesAndCrLf) {
 
 TEST_F(CsvTableTest, AColumnWithGapsTellsEmptyFromNaN) {
   const std::string path = write("g.csv", "t,x\n0,1\n1,\n2,NaN\n3,nan\n4,2\n");
-  const CsvTable csv(path);
+  const CsvReader csv(path);
   const auto cols = csv.columns({{1, true, ""}});
   const auto& x = cols[0];
   ASSERT_EQ(x.cell.size(), 5u);

@@ -88,7 +88,7 @@ UnitConversion decode_unit(MapDecoder& e, Dimension dim) {
 }
 
 // The CSV column named by `e.column` (default: `fallback`).
-int decode_column(MapDecoder& e, const std::string& fallback, const CsvTable& csv) {
+int decode_column(MapDecoder& e, const std::string& fallback, const CsvReader& csv) {
   const bool named = e.has("column");
   const std::string name = e.string_or("column", fallback);
   const auto idx = csv.find(name);
@@ -98,7 +98,7 @@ int decode_column(MapDecoder& e, const std::string& fallback, const CsvTable& cs
   e.fail(msg + " (the column defaults to the key's name)");
 }
 
-Entry decode_entry(MapDecoder e, const Quantity& q, const CsvTable& csv, RecordedKind kind) {
+Entry decode_entry(MapDecoder e, const Quantity& q, const CsvReader& csv, RecordedKind kind) {
   Entry out;
   out.quantity = &q;
   out.csv_index = decode_column(e, q.key, csv);
@@ -126,7 +126,7 @@ Entry decode_entry(MapDecoder e, const Quantity& q, const CsvTable& csv, Recorde
 // The map of `source.columns`, or the default map: every quantity whose column the file has,
 // under the quantity's own name, in SI.
 std::vector<Entry> decode_columns(MapDecoder& source, const std::vector<Quantity>& quantities,
-                                  const CsvTable& csv, RecordedKind kind) {
+                                  const CsvReader& csv, RecordedKind kind) {
   std::vector<Entry> entries;
   if (auto cm = source.optional_map("columns")) {
     if (cm->has("t")) cm->fail_at("t", "the time column is given by source.time");
@@ -153,7 +153,7 @@ bool has_key(const std::vector<Entry>& entries, const std::string& key) {
 
 // Refuses a map without the truth the sensors need, and a vector given in part.
 void check_truth_map(MapDecoder& source, const std::vector<Entry>& entries,
-                     const std::vector<Quantity>& quantities, const CsvTable& csv) {
+                     const std::vector<Quantity>& quantities, const CsvReader& csv) {
   const bool explicit_map = source.has("columns");
   // `why` completes the message: what the map needs.
   const auto refuse = [&](const std::string& what, const std::string& why) {
@@ -187,7 +187,7 @@ struct TimeColumn {
   UnitConversion unit;
 };
 
-TimeColumn decode_time(MapDecoder& source, const CsvTable& csv) {
+TimeColumn decode_time(MapDecoder& source, const CsvReader& csv) {
   TimeColumn t;
   if (auto d = source.optional_map("time")) {
     t.csv_index = decode_column(*d, "t", csv);
@@ -205,13 +205,13 @@ TimeColumn decode_time(MapDecoder& source, const CsvTable& csv) {
 // missing row is a gap, refused (nothing is filled in). Returns the file's rate.
 constexpr double kJitter = 0.1;
 
-double check_time(const std::vector<double>& t, const CsvTable& csv, int column) {
+double check_time(const std::vector<double>& t, const CsvReader& csv, int column) {
   const int n = static_cast<int>(t.size());
   if (n < 2) csv.fail(fmt::format("expected at least 2 rows of data, found {}", n));
   for (int k = 1; k < n; ++k)
     if (!(t[k] > t[k - 1]))
       csv.fail_at(k, column, fmt::format("time not increasing: {:g} s after {:g} s on row {}", t[k],
-                                         t[k - 1], CsvTable::row_of(k - 1)));
+                                         t[k - 1], CsvReader::row_of(k - 1)));
   std::vector<double> dt(static_cast<size_t>(n - 1));
   for (int k = 1; k < n; ++k) dt[k - 1] = t[k] - t[k - 1];
   std::vector<double> sorted = dt;
@@ -234,7 +234,7 @@ double check_time(const std::vector<double>& t, const CsvTable& csv, int column)
 }
 
 // Where the truth is derived from the altitude, the altitude must be inside the atmosphere model.
-void check_altitudes(const RecordedColumn& h, const AtmosphereOffsets& offsets, const CsvTable& csv,
+void check_altitudes(const RecordedColumn& h, const AtmosphereOffsets& offsets, const CsvReader& csv,
                      int column) {
   AirState air;
   for (int k = 0; k < static_cast<int>(h.value.size()); ++k)
@@ -246,7 +246,7 @@ void check_altitudes(const RecordedColumn& h, const AtmosphereOffsets& offsets, 
 
 // What completes a recorded truth: the flight's context, the checks of what is derived from the
 // altitude, and the angular acceleration when the file lacks it.
-void complete_truth(RecordedFlight& rec, const FlightSpec& f, const CsvTable& csv) {
+void complete_truth(RecordedFlight& rec, const FlightSpec& f, const CsvReader& csv) {
   RecordedTruthContext& ctx = rec.truth;
   ctx.atmosphere = f.environment.atmosphere;
   ctx.gravity_mps2 = f.environment.gravity_mps2;
@@ -311,7 +311,7 @@ void decode_recorded_flight(MapDecoder& d, FlightSpec& f) {
   rec->csv_file = resolve_path(f.file, source.string("file"));
   if (!std::filesystem::is_regular_file(rec->csv_file))
     source.fail_at("file", "file not found: " + rec->csv_file);
-  const CsvTable csv(rec->csv_file);
+  const CsvReader csv(rec->csv_file);
 
   const int engines = static_cast<int>(f.aircraft.engines.size());
   const std::vector<Quantity> quantities =
@@ -328,7 +328,7 @@ void decode_recorded_flight(MapDecoder& d, FlightSpec& f) {
   source.finish();
   d.finish();
 
-  std::vector<CsvTable::Request> requests{{time.csv_index, false, "the time has no gaps"}};
+  std::vector<CsvReader::Request> requests{{time.csv_index, false, "the time has no gaps"}};
   for (const Entry& e : entries)
     requests.push_back({e.csv_index, e.gaps,
                         rec->kind == RecordedKind::truth_csv

@@ -86,7 +86,7 @@ std::vector<std::string> split_csv_line(std::string_view line) {
   return out;
 }
 
-CsvTable::CsvTable(std::string path) : path_(std::move(path)) {
+CsvReader::CsvReader(std::string path) : path_(std::move(path)) {
   std::ifstream in(path_);
   if (!in) fail("cannot open the file");
   std::string line;
@@ -96,14 +96,14 @@ CsvTable::CsvTable(std::string path) : path_(std::move(path)) {
   header_ = split_csv_line(line);
 }
 
-void CsvTable::fail(const std::string& message) const { throw ConfigError(path_, 0, 0, "", message); }
+void CsvReader::fail(const std::string& message) const { throw ConfigError(path_, 0, 0, "", message); }
 
-void CsvTable::fail_at(int data_row, int column, const std::string& message) const {
+void CsvReader::fail_at(int data_row, int column, const std::string& message) const {
   const std::string col = column >= 0 ? fmt::format(", column \"{}\"", header_[static_cast<size_t>(column)]) : "";
   fail(fmt::format("row {}{}: {}", row_of(data_row), col, message));
 }
 
-std::optional<int> CsvTable::find(std::string_view name) const {
+std::optional<int> CsvReader::find(std::string_view name) const {
   std::optional<int> found;
   for (size_t i = 0; i < header_.size(); ++i) {
     if (header_[i] != name) continue;
@@ -115,7 +115,7 @@ std::optional<int> CsvTable::find(std::string_view name) const {
   return found;
 }
 
-std::vector<CsvColumn> CsvTable::columns(const std::vector<Request>& requests) const {
+std::vector<CsvColumn> CsvReader::columns(const std::vector<Request>& requests) const {
   std::ifstream in(path_);
   if (!in) fail("cannot open the file");
   std::string line;

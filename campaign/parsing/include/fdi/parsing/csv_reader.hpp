@@ -23,10 +23,10 @@ struct CsvColumn {
   std::vector<CsvCell> cell;  // per row; filled only for a column that allows gaps
 };
 
-class CsvTable {
+class CsvReader {
  public:
   // Reads the header (the rows are parsed by `columns`). Throws ConfigError.
-  explicit CsvTable(std::string path);
+  explicit CsvReader(std::string path);
 
   const std::string& file() const { return path_; }
   const std::vector<std::string>& header() const { return header_; }
