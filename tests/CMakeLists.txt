@@ -21,12 +21,15 @@ function(fdi_test_suite name folder)
     SKIP_REGULAR_EXPRESSION "fdibench-no-test-is-skipped" FAIL_REGULAR_EXPRESSION "SKIPPED")
 endfunction()
 
-fdi_test_suite(fdi_models_tests models fdi_models fdi_estimators fdi_campaign)
-fdi_test_suite(fdi_estimators_tests estimators fdi_estimators fdi_models fdi_campaign)
+# Each suite links the rooms its files include, no more: the models and estimators suites load
+# the repository's aircraft, flight and sensor files (config); the campaign and command-line
+# suites exercise the engine as a whole.
+fdi_test_suite(fdi_models_tests models fdi_models fdi_estimators fdi_config)
+fdi_test_suite(fdi_estimators_tests estimators fdi_estimators fdi_models fdi_config)
 fdi_test_suite(fdi_campaign_tests campaign fdi_campaign)
-fdi_test_suite(fdi_analysis_tests analysis fdi_analysis fdi_campaign nlohmann_json::nlohmann_json)
+fdi_test_suite(fdi_analysis_tests analysis fdi_analysis nlohmann_json::nlohmann_json)
 fdi_test_suite(fdi_cli_tests cli fdi_campaign nlohmann_json::nlohmann_json)
-fdi_test_suite(fdi_alloc_tests alloc fdi_campaign)
+fdi_test_suite(fdi_alloc_tests alloc fdi_config fdi_recorded)
 
 # The one replacement of the global operator new (plain and aligned), counting the heap
 # allocations of the suites that test allocation-free steps; defined once per executable.

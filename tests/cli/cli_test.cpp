@@ -1,42 +1,23 @@
 // End to end: the fdibench binary as a user runs it. Exit codes (0 ok, 1 runtime failure,
 // 2 usage or configuration error), what goes to stdout and stderr, and the files it writes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli/cli_runner.hpp"
 #include "numeric_csv.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RunResult {
-  int exit_code = -1;  // -1: did not exit normally
-  std::string out, err;
-};
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fdi::test::CliResult;
 
 // Each test gets its own folder under the system temporary directory, removed afterwards.
 class Cli : public ::testing::Test {
@@ -51,29 +32,7 @@ class Cli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // Runs fdibench with `args`; stdout through the pipe, stderr through a file in the test folder.
-  RunResult run(const std::vector<std::string>& args) {
-    const fs::path err_file = dir_ / "stderr.txt";
-    std::string cmd = shell_quote(fdi::test::fdibench_binary());
-    for (const auto& a : args) {
-      cmd += ' ';
-      cmd += shell_quote(a);
-    }
-    cmd += " 2>";
-    cmd += shell_quote(err_file.string());
-    RunResult r;
-    FILE* pipe = ::popen(cmd.c_str(), "r");
-    if (!pipe) {
-      ADD_FAILURE() << "popen failed: " << cmd;
-      return r;
-    }
-    char buf[4096];
-    size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-    const int status = ::pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = read_file(err_file);
-    return r;
-  }
+  CliResult run(const std::vector<std::string>& args) { return fdi::test::run_fdibench(args, dir_ / "stderr.txt"); }
 
   fs::path dir_;
 };
@@ -82,7 +41,7 @@ const std::string kRcam = fdi::test::source_path("scenarios/aircraft/rcam.yaml")
 const std::string kApproach = fdi::test::source_path("scenarios/flights/approach.yaml");
 
 TEST_F(Cli, HelpListsTheSubcommands) {
-  const RunResult r = run({"--help"});
+  const CliResult r = run({"--help"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("Subcommands:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n  trim "), std::string::npos) << r.out;
@@ -90,20 +49,20 @@ TEST_F(Cli, HelpListsTheSubcommands) {
 }
 
 TEST_F(Cli, VersionIsPrinted) {
-  const RunResult r = run({"--version"});
+  const CliResult r = run({"--version"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out, "fdibench 0.1.0\n");
 }
 
 TEST_F(Cli, NoSubcommandIsAUsageError) {
-  const RunResult r = run({});
+  const CliResult r = run({});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("A subcommand is required"), std::string::npos) << r.err;
 }
 
 // The RCAM sea-level trim at 85 m/s, the reference point of the model's published trims.
 TEST_F(Cli, TrimJsonAtSeaLevel) {
-  const RunResult r =
+  const CliResult r =
       run({"trim", "--aircraft", kRcam, "--altitude-m", "0", "--tas-mps", "85", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -116,20 +75,20 @@ TEST_F(Cli, TrimJsonAtSeaLevel) {
 }
 
 TEST_F(Cli, TrimTooSlowIsRefused) {
-  const RunResult r = run({"trim", "--aircraft", kRcam, "--altitude-m", "0", "--tas-mps", "50"});
+  const CliResult r = run({"trim", "--aircraft", kRcam, "--altitude-m", "0", "--tas-mps", "50"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no steady flight"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, TrimWithoutASpeedIsAUsageError) {
-  const RunResult r = run({"trim", "--aircraft", kRcam, "--altitude-m", "0"});
+  const CliResult r = run({"trim", "--aircraft", kRcam, "--altitude-m", "0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("give the speed with --tas-mps or --mach"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, TrimOfABadAircraftFileNamesThePlace) {
   const std::string bad = fdi::test::data_path("bad/aircraft_negative_mass.yaml");
-  const RunResult r = run({"trim", "--aircraft", bad, "--altitude-m", "0", "--tas-mps", "85"});
+  const CliResult r = run({"trim", "--aircraft", bad, "--altitude-m", "0", "--tas-mps", "85"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "error: " + bad + ":3:10: mass_kg: expected a number > 0, found -120000\n");
   EXPECT_EQ(r.out, "");
@@ -137,9 +96,9 @@ TEST_F(Cli, TrimOfABadAircraftFileNamesThePlace) {
 
 TEST_F(Cli, SimulateApproachWritesTheTruthCsv) {
   const fs::path csv = dir_ / "truth.csv";
-  const RunResult r = run({"simulate", kApproach, "--out", csv.string()});
+  const CliResult r = run({"simulate", kApproach, "--out", csv.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const fdi::test::NumericCsv c = fdi::test::parse_numeric_csv(read_file(csv));
+  const fdi::test::NumericCsv c = fdi::test::parse_numeric_csv(fdi::test::file_text(csv));
   const std::vector<std::string> leading = fdi::test::csv_fields(
       "t,x_n,y_e,h,u,v,w,V_tas,alpha,beta,phi,theta,psi,p,q,r,fx_cg,fy_cg,fz_cg,pdot,qdot,rdot,Ps,"
       "Pt,Ts,Tt,mach,cas,vn,ve,vd,wn,we,wd");
@@ -164,7 +123,7 @@ TEST_F(Cli, SimulateApproachWritesTheTruthCsv) {
 TEST_F(Cli, SimulateBadFlightWritesNothing) {
   const std::string bad = fdi::test::data_path("bad/flight_supersonic_mach.yaml");
   const fs::path csv = dir_ / "out" / "truth.csv";
-  const RunResult r = run({"simulate", bad, "--out", csv.string()});
+  const CliResult r = run({"simulate", bad, "--out", csv.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(fs::exists(csv));
   EXPECT_FALSE(fs::exists(csv.parent_path()));
@@ -173,7 +132,7 @@ TEST_F(Cli, SimulateBadFlightWritesNothing) {
 
 TEST_F(Cli, SimulateMissingFlightIsAUsageError) {
   const fs::path csv = dir_ / "truth.csv";
-  const RunResult r = run({"simulate", (dir_ / "no_such_flight.yaml").string(), "--out", csv.string()});
+  const CliResult r = run({"simulate", (dir_ / "no_such_flight.yaml").string(), "--out", csv.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(fs::exists(csv));
 }
@@ -182,7 +141,7 @@ TEST_F(Cli, SimulateMissingFlightIsAUsageError) {
 // changes nothing.
 TEST_F(Cli, SimulateSeedPrintsTheNote) {
   const fs::path csv = dir_ / "truth.csv";
-  const RunResult r = run({"simulate", kApproach, "--out", csv.string(), "--seed", "42"});
+  const CliResult r = run({"simulate", kApproach, "--out", csv.string(), "--seed", "42"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("note: this flight has no random element"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--seed has no effect on it"), std::string::npos) << r.err;
@@ -193,7 +152,7 @@ TEST_F(Cli, SimulateSeedPrintsTheNote) {
 // CR-2144 Table IX-5 gives the short period at 1.26 rad/s, zeta 0.473, the Dutch roll at 1.07 rad/s,
 // zeta 0.0823.
 TEST_F(Cli, TrimPrintsTheModesOfTheLinearisedModel) {
-  const RunResult r = run({"trim", "--aircraft", fdi::test::source_path("scenarios/aircraft/b747.yaml"),
+  const CliResult r = run({"trim", "--aircraft", fdi::test::source_path("scenarios/aircraft/b747.yaml"),
                            "--altitude-m", "6096", "--mach", "0.65", "--modes", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -221,7 +180,7 @@ TEST_F(Cli, TurbulenceIsReproducedByItsSeed) {
   const fs::path a = dir_ / "a.csv", b = dir_ / "b.csv", c = dir_ / "c.csv";
   ASSERT_EQ(run({"simulate", flight.string(), "--out", a.string(), "--seed", "5"}).exit_code, 0);
   ASSERT_EQ(run({"simulate", flight.string(), "--out", b.string(), "--seed", "5"}).exit_code, 0);
-  const RunResult rc = run({"simulate", flight.string(), "--out", c.string(), "--seed", "6"});
+  const CliResult rc = run({"simulate", flight.string(), "--out", c.string(), "--seed", "6"});
   ASSERT_EQ(rc.exit_code, 0) << rc.err;
   EXPECT_EQ(rc.err.find("no random element"), std::string::npos);  // the seed was used
   EXPECT_EQ(slurp(a), slurp(b));
@@ -231,7 +190,7 @@ TEST_F(Cli, TurbulenceIsReproducedByItsSeed) {
 // A write that fails (here a full device) is a runtime failure, not a silently short CSV.
 TEST_F(Cli, SimulateToAFullDiskFails) {
   ASSERT_TRUE(fs::exists("/dev/full"));  // Linux always has it
-  const RunResult r = run({"simulate", kApproach, "--out", "/dev/full"});
+  const CliResult r = run({"simulate", kApproach, "--out", "/dev/full"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("error: writing /dev/full failed after "), std::string::npos) << r.err;
 }
