@@ -7,6 +7,11 @@ function(fdi_test_suite name folder)
     return()
   endif()
   add_executable(${name} ${sources})
+  # Compiled eight files to a unit: gtest, Eigen and the engine's headers are parsed and their
+  # templates instantiated once per unit, not once per file (the suites' objects were 60 % of a
+  # clean build). So that files can share a unit, each test file keeps its helpers in a namespace
+  # named after the file (run_scorer_test.cpp: namespace run_scorer_test), not an anonymous one.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main fmt::fmt)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
@@ -35,6 +40,8 @@ fdi_test_suite(fdi_alloc_tests alloc fdi_config fdi_recorded)
 # allocations of the suites that test allocation-free steps; defined once per executable.
 foreach(suite fdi_alloc_tests fdi_estimators_tests fdi_analysis_tests)
   target_sources(${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/allocation_counting/counting_allocator.cpp)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/allocation_counting/counting_allocator.cpp
+    TARGET_DIRECTORY ${suite} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endforeach()
 
 # The campaign suite drives SQLite directly (the store's transactions) and checks the Sobol'

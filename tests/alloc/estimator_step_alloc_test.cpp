@@ -27,7 +27,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace estimator_step_alloc_test {
 
 using test::allocation_count;
 
@@ -140,5 +140,5 @@ TEST(Allocations, EstimateCsvRowsDoNotAllocate) {
   EXPECT_EQ(allocation_count() - before, 0u);
 }
 
-}  // namespace
+}  // namespace estimator_step_alloc_test
 }  // namespace fdi

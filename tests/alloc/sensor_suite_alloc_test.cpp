@@ -15,7 +15,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace sensor_suite_alloc_test {
 
 using test::allocation_count;
 
@@ -87,5 +87,5 @@ TEST(FramesCsvAllocation, NoneAfterTheFirstRow) {
   EXPECT_EQ(allocation_count() - before, 0u);
 }
 
-}  // namespace
+}  // namespace sensor_suite_alloc_test
 }  // namespace fdi

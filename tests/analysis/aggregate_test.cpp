@@ -8,7 +8,7 @@
 #include "fdi/analysis/proportion_interval.hpp"
 
 namespace fdi {
-namespace {
+namespace aggregate_test {
 
 RunOutcome detected_at(double dtp, bool isolated = true) {
   RunOutcome o;
@@ -137,5 +137,5 @@ TEST(Aggregate, FaultFreeSetIsNamedByItsPrefix) {
   EXPECT_FALSE(is_fault_free_case("no-fault-free"));
 }
 
-}  // namespace
+}  // namespace aggregate_test
 }  // namespace fdi

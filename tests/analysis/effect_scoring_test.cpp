@@ -13,7 +13,7 @@
 #include "scripted_run.hpp"
 
 namespace fdi {
-namespace {
+namespace effect_scoring_test {
 
 using test::latched;
 using test::score_flags;
@@ -223,5 +223,5 @@ TEST(EffectScoring, VaneFaultsAreScoredAsWithoutEffects) {
   EXPECT_GT(false_alarms, 0);
 }
 
-}  // namespace
+}  // namespace effect_scoring_test
 }  // namespace fdi

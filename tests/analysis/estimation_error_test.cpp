@@ -11,7 +11,7 @@
 #include "scripted_run.hpp"
 
 namespace fdi {
-namespace {
+namespace estimation_error_test {
 
 using test::script_time;
 
@@ -122,5 +122,5 @@ TEST(RunScorer, StepDoesNotAllocate) {
   EXPECT_EQ(r.sensors[5].healthy_records.size(), static_cast<std::size_t>(params.max_healthy_records));
 }
 
-}  // namespace
+}  // namespace estimation_error_test
 }  // namespace fdi

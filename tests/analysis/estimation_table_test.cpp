@@ -14,7 +14,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace estimation_table_test {
 
 ChannelError err(Channel c, double after_onset_max, double whole_max) {
   ChannelError e;
@@ -160,5 +160,5 @@ TEST(EstimationTable, ByFaultCaseSplitsEachBinIntoItsFaultCases) {
   EXPECT_TRUE(plain.at("rows")[0].at("fault_case").is_null());
 }
 
-}  // namespace
+}  // namespace estimation_table_test
 }  // namespace fdi

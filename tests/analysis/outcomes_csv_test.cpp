@@ -8,7 +8,7 @@
 #include "fdi/analysis/outcomes_csv.hpp"
 
 namespace fdi {
-namespace {
+namespace outcomes_csv_test {
 
 RunRecord record(const std::string& fault_case, const std::string& estimator, bool failed, bool detected, double dtp) {
   RunRecord r;
@@ -45,5 +45,5 @@ TEST(OutcomesCsv, SelectsAnEstimatorByNameOrByTheNameOfItsVariants) {
   EXPECT_TRUE(selects_estimator("", "aekf"));
 }
 
-}  // namespace
+}  // namespace outcomes_csv_test
 }  // namespace fdi

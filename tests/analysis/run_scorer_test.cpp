@@ -9,7 +9,7 @@
 #include "scripted_run.hpp"
 
 namespace fdi {
-namespace {
+namespace run_scorer_test {
 
 using test::latched;
 using test::score_flags;
@@ -283,5 +283,5 @@ TEST(RunScorerParams, BadParamsAreRefusedWithTheirReason) {
   EXPECT_TRUE(RunScorerParams{}.is_valid(nullptr));
 }
 
-}  // namespace
+}  // namespace run_scorer_test
 }  // namespace fdi

@@ -9,7 +9,7 @@
 #include "fdi/models/sensors/adiru_air_data.hpp"
 
 namespace fdi {
-namespace {
+namespace signal_effects_test {
 
 int sig(Channel c, int unit = 0) { return signal_index(c, unit); }
 
@@ -92,5 +92,5 @@ TEST(SignalEffects, ComputedSignalsAreFaultyFromTheEarliestOfTheirSourcesOnsets)
   EXPECT_EQ(t.max_detection_time_s, 5.0);
 }
 
-}  // namespace
+}  // namespace signal_effects_test
 }  // namespace fdi

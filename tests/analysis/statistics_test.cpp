@@ -8,7 +8,7 @@
 #include "fdi/analysis/sample_summary.hpp"
 
 namespace fdi {
-namespace {
+namespace statistics_test {
 
 TEST(WilsonInterval, MatchesNewcombe1998TableII) {
   // R.G. Newcombe, Stat. Med. 17 (1998) 857-872, Table II, method 3 (score, no continuity
@@ -77,5 +77,5 @@ TEST(SampleSummary, SortsThenSummarises) {
   EXPECT_TRUE(std::isnan(empty.mean) && std::isnan(empty.p95));
 }
 
-}  // namespace
+}  // namespace statistics_test
 }  // namespace fdi

@@ -13,7 +13,7 @@
 #include "fdi/analysis/table_writers.hpp"
 
 namespace fdi {
-namespace {
+namespace table_writers_test {
 
 std::vector<TableRow> sample_rows() {
   std::vector<RunRecord> runs;
@@ -229,5 +229,5 @@ TEST(TableFormat, NamesAndDispatch) {
   EXPECT_EQ(write_table(rows, TableFormat::json), json_table(rows));
 }
 
-}  // namespace
+}  // namespace table_writers_test
 }  // namespace fdi

@@ -13,7 +13,7 @@
 #include "scripted_run.hpp"
 
 namespace fdi {
-namespace {
+namespace threshold_sweep_test {
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
@@ -289,5 +289,5 @@ TEST(ConfirmedScore, IsTheMinimumOfTheLastMSamplesSkippingGaps) {
   }
 }
 
-}  // namespace
+}  // namespace threshold_sweep_test
 }  // namespace fdi

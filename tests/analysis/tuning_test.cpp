@@ -12,7 +12,7 @@
 #include "scripted_run.hpp"
 
 namespace fdi {
-namespace {
+namespace tuning_test {
 
 const int kA1 = signal_index(Channel::alpha, 0);
 const int kA2 = signal_index(Channel::alpha, 1);
@@ -258,5 +258,5 @@ TEST(TuningWriters, CsvHasOneLinePerPointAndMarkdownBoldsTheRecommendedT) {
   EXPECT_NE(md.find("Margin to the nearest false alarm: T − 4.00 = 1.00 (T / 4.00 = 1.25)"), std::string::npos) << md;
 }
 
-}  // namespace
+}  // namespace tuning_test
 }  // namespace fdi

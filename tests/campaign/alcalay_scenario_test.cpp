@@ -14,7 +14,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace alcalay_scenario_test {
 
 bool has_type(const LoadedCampaign& c, const std::string& type) {
   return std::any_of(c.estimators.begin(), c.estimators.end(), [&](const EstimatorSpec& e) { return e.type == type; });
@@ -84,5 +84,5 @@ TEST(AlcalayScenario, TheClimbFliesInTheFilesAtmosphereProfile) {
   EXPECT_NEAR(tr.samples.front().cas_mps / kKtToMps, 160.0, 1.0);  // V2 + 10 kt in this air
 }
 
-}  // namespace
+}  // namespace alcalay_scenario_test
 }  // namespace fdi

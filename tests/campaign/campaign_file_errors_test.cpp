@@ -18,7 +18,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace campaign_file_errors_test {
 
 namespace fs = std::filesystem;
 
@@ -170,11 +170,11 @@ TEST(RunTable, DryRunCsvHasOneRowPerRunAndEveryDispersedValue) {
   EXPECT_NE(out.str().find("cruise/p001/fault-free,cruise,p001,fault-free,"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace campaign_file_errors_test
 }  // namespace fdi
 
 namespace fdi {
-namespace {
+namespace campaign_file_errors_test {
 
 // The reproduction campaign of Van Eykeren & Chu: 152 parametric + 100 Monte Carlo = 252 runs per fault
 // case, the six cases on the cruise and the fault-free set on three flights.
@@ -192,5 +192,5 @@ TEST(CampaignFile, SeedZeroCampaignHasThePapersRunCounts) {
   EXPECT_EQ(c.flights[1].fixed, (std::vector<std::string>{"altitude_ft", "mach"}));
 }
 
-}  // namespace
+}  // namespace campaign_file_errors_test
 }  // namespace fdi

@@ -14,7 +14,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace campaign_runner_test {
 
 namespace fs = std::filesystem;
 
@@ -124,5 +124,5 @@ TEST_F(CampaignRunnerTest, AFailedFlightIsStoredWithItsReasonAndTheCampaignGoesO
   EXPECT_EQ(rows.front().failed, 1);
 }
 
-}  // namespace
+}  // namespace campaign_runner_test
 }  // namespace fdi

@@ -19,7 +19,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace climb_file_errors_test {
 
 namespace fs = std::filesystem;
 
@@ -143,5 +143,5 @@ TEST(ShippedScenarios, TakeoffClimbLoads) {
   EXPECT_FALSE(r.speeds.has_value());
 }
 
-}  // namespace
+}  // namespace climb_file_errors_test
 }  // namespace fdi

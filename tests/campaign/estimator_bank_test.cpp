@@ -13,7 +13,7 @@
 #include "fdi/runner/estimator_bank.hpp"
 
 namespace fdi {
-namespace {
+namespace estimator_bank_test {
 
 MeasurementFrame frame_at(int k, double alpha_2) {
   MeasurementFrame f;
@@ -75,5 +75,5 @@ TEST(EstimatorBank, TheFirstFrameResetsAndEveryLaterFrameStepsEachEstimatorInOrd
   EXPECT_GT(bank.outputs()[0]->status(vane_2)->score, 0.0);
 }
 
-}  // namespace
+}  // namespace estimator_bank_test
 }  // namespace fdi

@@ -27,7 +27,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace estimator_file_errors_test {
 
 namespace fs = std::filesystem;
 
@@ -344,5 +344,5 @@ TEST(EstimatorFiles, KeysReachTheParamsInSIUnits) {
   EXPECT_EQ(c.recovery_hold_samples, 17);
 }
 
-}  // namespace
+}  // namespace estimator_file_errors_test
 }  // namespace fdi

@@ -17,7 +17,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace fault_file_errors_test {
 
 namespace fs = std::filesystem;
 
@@ -285,5 +285,5 @@ TEST(ShippedFaultScenarios, FaultFreeIsEmpty) {
   EXPECT_DOUBLE_EQ(c.max_detection_time_s, 0.0);
 }
 
-}  // namespace
+}  // namespace fault_file_errors_test
 }  // namespace fdi

@@ -18,7 +18,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace flight_file_errors_test {
 
 namespace fs = std::filesystem;
 
@@ -355,5 +355,5 @@ TEST(ShippedScenarios, RcamAircraftLoads) {
   EXPECT_TRUE(a.is_valid(&why)) << why;
 }
 
-}  // namespace
+}  // namespace flight_file_errors_test
 }  // namespace fdi

@@ -26,7 +26,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace measurement_side_runner_test {
 
 namespace fs = std::filesystem;
 
@@ -169,5 +169,5 @@ TEST_F(MeasurementSide, RecordedFramesRunWithFaultsAndWithoutEstimationErrors) {
   EXPECT_FALSE(std::isnan(h.rows[10][h.column("alpha_1")]));
 }
 
-}  // namespace
+}  // namespace measurement_side_runner_test
 }  // namespace fdi

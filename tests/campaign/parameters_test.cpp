@@ -15,7 +15,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace parameters_test {
 
 // A sensor suite where every error the parameters scale is non-zero (the default has no attitude
 // bias, for one), so that each scale factor has something to act on.
@@ -178,5 +178,5 @@ TEST(DispersibleParameters, ACoefficientTheModelLacksIsRefused) {
   }
 }
 
-}  // namespace
+}  // namespace parameters_test
 }  // namespace fdi

@@ -16,7 +16,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace recorded_flight_errors_test {
 
 namespace fs = std::filesystem;
 
@@ -193,5 +193,5 @@ TEST(BadRecordedCorpus, EveryFileHasACase) {
   EXPECT_EQ(on_disk, listed);
 }
 
-}  // namespace
+}  // namespace recorded_flight_errors_test
 }  // namespace fdi

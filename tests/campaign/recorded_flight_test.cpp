@@ -31,7 +31,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace recorded_flight_test {
 
 namespace fs = std::filesystem;
 
@@ -659,5 +659,5 @@ TEST_F(RecordedMeasurementsTest, FaultsActOnTheNewSamplesAndAreHeld) {
   EXPECT_EQ(frames, 6);
 }
 
-}  // namespace
+}  // namespace recorded_flight_test
 }  // namespace fdi

@@ -6,7 +6,7 @@
 #include "fdi/runner/replay.hpp"
 
 namespace fdi {
-namespace {
+namespace replay_difference_test {
 
 StoredRun stored_run() {
   StoredRun r;
@@ -42,5 +42,5 @@ TEST(ReplayDifference, TheHistoryIsComparedOnlyWhenTheCampaignStoredOne) {
   EXPECT_EQ(replay_difference(without_history, replayed), "");
 }
 
-}  // namespace
+}  // namespace replay_difference_test
 }  // namespace fdi

@@ -11,7 +11,7 @@
 #include "fdi/store/results_store.hpp"
 
 namespace fdi {
-namespace {
+namespace results_store_test {
 
 namespace fs = std::filesystem;
 
@@ -140,5 +140,5 @@ TEST_F(ResultsStoreTest, FinishedCampaignsAreMarked) {
   EXPECT_EQ(store.finished_at().value_or(""), "2026-12-13T10:00:00Z");
 }
 
-}  // namespace
+}  // namespace results_store_test
 }  // namespace fdi

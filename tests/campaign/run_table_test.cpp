@@ -10,7 +10,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace run_table_test {
 
 std::vector<std::string> from_the_table(const CampaignSpec& c) {
   std::vector<std::string> keys = c.history_runs;
@@ -98,5 +98,5 @@ TEST(RunTable, SetValuesReplacesOneSamplesValues) {
   EXPECT_EQ(shard.samples.values(0)[0].name, "mach");
 }
 
-}  // namespace
+}  // namespace run_table_test
 }  // namespace fdi

@@ -12,7 +12,7 @@
 #include "fdi/sampling/sobol.hpp"
 
 namespace fdi {
-namespace {
+namespace sampling_test {
 
 TEST(Distribution, NormalQuantileMatchesTables) {
   EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-14);
@@ -171,5 +171,5 @@ TEST(Parametric, GridIsTheCartesianProductAndMinMaxTwoRuns) {
   EXPECT_EQ(s[11].values[1].value, 0.85);
 }
 
-}  // namespace
+}  // namespace sampling_test
 }  // namespace fdi

@@ -19,7 +19,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace sensor_file_errors_test {
 
 namespace fs = std::filesystem;
 
@@ -175,5 +175,5 @@ TEST(SensorFile, ConvertsUnitsAndKeepsTheRest) {
   EXPECT_EQ(s.gps.altitude.gm_sigma, d.gps.altitude.gm_sigma);
 }
 
-}  // namespace
+}  // namespace sensor_file_errors_test
 }  // namespace fdi

@@ -11,7 +11,7 @@
 #include "fdi/sampling/sobol.hpp"
 
 namespace fdi {
-namespace {
+namespace sobol_direction_numbers_test {
 
 TEST(SobolDirectionNumbers, UnscrambledPointsOfAll32DimensionsAreBoosts) {
   constexpr std::uint32_t kPoints = 1u << 12;
@@ -29,5 +29,5 @@ TEST(SobolDirectionNumbers, UnscrambledPointsOfAll32DimensionsAreBoosts) {
   }
 }
 
-}  // namespace
+}  // namespace sobol_direction_numbers_test
 }  // namespace fdi

@@ -11,7 +11,7 @@
 #include "fdi/store/sqlite_transaction.hpp"
 
 namespace fdi {
-namespace {
+namespace sqlite_transaction_test {
 
 class SqliteTransactionTest : public ::testing::Test {
  protected:
@@ -95,5 +95,5 @@ TEST_F(SqliteTransactionTest, AFailingRollbackKeepsTheFirstErrorAndIsReported) {
   EXPECT_EQ(rows(), 1);
 }
 
-}  // namespace
+}  // namespace sqlite_transaction_test
 }  // namespace fdi

@@ -26,7 +26,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace tune_rerun_test {
 
 namespace fs = std::filesystem;
 
@@ -174,5 +174,5 @@ TEST_F(TuneRerunTest, ClosedLoopSweptDownIsExactUpToEachRunsFirstFlag) {
   EXPECT_GT(compared, 0);
 }
 
-}  // namespace
+}  // namespace tune_rerun_test
 }  // namespace fdi

@@ -9,7 +9,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace turbulence_band_key_test {
 
 double expected_band_edge(double f_hz, double tas_mps) {
   return 2.0 * kPi * f_hz * kDrydenHighAltitudeLength_m / tas_mps;
@@ -31,5 +31,5 @@ TEST(TurbulenceBandKey, AbsentKeyKeepsTheDefaultBand) {
   EXPECT_EQ(spec.turbulence->max_frequency_hz, DrydenSpec{}.max_frequency_hz);
 }
 
-}  // namespace
+}  // namespace turbulence_band_key_test
 }  // namespace fdi

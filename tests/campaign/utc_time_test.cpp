@@ -9,7 +9,7 @@
 #include "fdi/store/utc_time.hpp"
 
 namespace fdi {
-namespace {
+namespace utc_time_test {
 
 TEST(UtcTime, NowIsIso8601UtcToTheSecond) {
   const std::time_t before = std::time(nullptr);
@@ -23,5 +23,5 @@ TEST(UtcTime, NowIsIso8601UtcToTheSecond) {
   EXPECT_LE(t, after) << stamp;
 }
 
-}  // namespace
+}  // namespace utc_time_test
 }  // namespace fdi

@@ -18,7 +18,7 @@
 #include "fdi/store/score_json.hpp"
 #include "numeric_csv.hpp"
 
-namespace {
+namespace alcalay_cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -163,4 +163,4 @@ TEST_F(AlcalayCli, EstimationErrorsAreTheLargestStoredAfterOnsetErrorsOverTheTar
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
-}  // namespace
+}  // namespace alcalay_cli_test

@@ -24,7 +24,7 @@
 #include "numeric_csv.hpp"
 #include "fdi/store/results_store.hpp"
 
-namespace {
+namespace campaign_cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -276,4 +276,4 @@ TEST_F(CampaignCli, ReplayRerunsARunExactly) {
   EXPECT_NE(r.err.find("no run 'cruise/mc999/runaway' in this campaign"), std::string::npos) << r.err;
 }
 
-}  // namespace
+}  // namespace campaign_cli_test

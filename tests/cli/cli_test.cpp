@@ -14,7 +14,7 @@
 #include "numeric_csv.hpp"
 #include "test_support.hpp"
 
-namespace {
+namespace cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -195,4 +195,4 @@ TEST_F(Cli, SimulateToAFullDiskFails) {
   EXPECT_NE(r.err.find("error: writing /dev/full failed after "), std::string::npos) << r.err;
 }
 
-}  // namespace
+}  // namespace cli_test

@@ -14,7 +14,7 @@
 #include "numeric_csv.hpp"
 #include "test_support.hpp"
 
-namespace {
+namespace estimate_cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -193,4 +193,4 @@ TEST_F(EstimateCli, MissingEstimatorFileIsAUsageError) {
   EXPECT_NE(r.err.find("--estimators is required"), std::string::npos) << r.err;
 }
 
-}  // namespace
+}  // namespace estimate_cli_test

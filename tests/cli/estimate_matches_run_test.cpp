@@ -21,7 +21,7 @@
 #include "numeric_csv.hpp"
 #include "test_support.hpp"
 
-namespace {
+namespace estimate_matches_run_test {
 
 namespace fs = std::filesystem;
 
@@ -68,4 +68,4 @@ TEST(EstimateMatchesRun, EveryEstimatorColumnEqualsTheRunsHistory) {
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace estimate_matches_run_test

@@ -19,7 +19,7 @@
 #include "fdi/estimators/kinematic_aekf.hpp"
 #include "numeric_csv.hpp"
 
-namespace {
+namespace estimator_variants_cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -118,4 +118,4 @@ TEST_F(EstimatorVariantsCli, ReportTuneAndReplayCarryTheVariantNames) {
   for (const auto& row : table.rows) ASSERT_EQ(row.size(), table.header.size());
 }
 
-}  // namespace
+}  // namespace estimator_variants_cli_test

@@ -14,7 +14,7 @@
 #include "numeric_csv.hpp"
 #include "test_support.hpp"
 
-namespace {
+namespace frames_cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -181,4 +181,4 @@ TEST_F(FramesCli, UsageErrors) {
   EXPECT_FALSE(fs::exists(frames));  // refused before anything runs
 }
 
-}  // namespace
+}  // namespace frames_cli_test

@@ -15,7 +15,7 @@
 #include "cli/small_campaign_db.hpp"
 #include "fdi/store/tuning_runs.hpp"
 
-namespace {
+namespace plot_cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -234,4 +234,4 @@ TEST_F(EstimationPlotCli, BadInputsAreRefusedAndDrawNothing) {
           "error: no fault run of estimator 'nobody' in " + *db_ + "\n");
 }
 
-}  // namespace
+}  // namespace plot_cli_test

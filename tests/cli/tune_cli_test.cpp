@@ -12,7 +12,7 @@
 #include "fdi/store/score_json.hpp"
 #include "fdi/store/tuning_runs.hpp"
 
-namespace {
+namespace tune_cli_test {
 
 namespace fs = std::filesystem;
 using fdi::test::CliResult;
@@ -150,4 +150,4 @@ TEST_F(TuneCli, AnEstimatorThatStoredNoScoreHasNothingToSweep) {
   EXPECT_EQ(missing.err, "error: " + (*dir_ / "absent.db").string() + ": no such results database\n");
 }
 
-}  // namespace
+}  // namespace tune_cli_test

@@ -50,7 +50,7 @@
 
 #include "cli/cli_runner.hpp"
 
-namespace {
+namespace van_eykeren_chu_table2_cli_test {
 
 namespace fs = std::filesystem;
 
@@ -156,4 +156,4 @@ TEST(VanEykerenChuTable2, EveryRowIsWithinItsBands) {
   }
 }
 
-}  // namespace
+}  // namespace van_eykeren_chu_table2_cli_test

@@ -23,7 +23,7 @@
 #include "fdi/models/sensors/error_budget.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_aekf_parts_test {
 
 using namespace airdata;
 
@@ -188,5 +188,5 @@ TEST(AirdataAekfParams, DefaultsAreValidAndEachBadFieldIsNamed) {
   EXPECT_EQ(refused([](auto& p) { p.min_airspeed_mps = 0.0; }), "min_airspeed_mps must be positive, got 0");
 }
 
-}  // namespace
+}  // namespace airdata_aekf_parts_test
 }  // namespace fdi

@@ -25,7 +25,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_aekf_test {
 
 using namespace airdata;
 
@@ -327,5 +327,5 @@ TEST(AirdataAekf, ItsLiftBiasTakesAGrossWeightError) {
   for (const SensorStatus& st : lanes[0].last.sensors) EXPECT_TRUE(std::isnan(st.t_first_fault)) << st.signal;
 }
 
-}  // namespace
+}  // namespace airdata_aekf_test
 }  // namespace fdi

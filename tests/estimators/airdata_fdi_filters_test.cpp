@@ -14,7 +14,7 @@
 #include "fdi/models/random.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_filters_test {
 
 TEST(HighPassFilter, TimeConstantFromCutoff) {
   HighPassFilter hp(0.05);
@@ -209,5 +209,5 @@ TEST(Debounce, ShortRunsInsideTheHoldDoNotExtendIt) {
   EXPECT_TRUE(d.update(1.3, true));    // the new run confirms at 0.2 s
 }
 
-}  // namespace
+}  // namespace airdata_fdi_filters_test
 }  // namespace fdi

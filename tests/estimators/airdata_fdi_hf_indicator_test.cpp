@@ -9,7 +9,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_hf_indicator_test {
 
 constexpr double kCutoffHz = 0.05;
 constexpr double kDt = 0.125;  // 8 Hz samples, one step per sample
@@ -65,5 +65,5 @@ TEST(AirdataFdiHfIndicator, ResetForgetsTheSignalAndTheIndicator) {
   EXPECT_FALSE(ind.update(11.0));
 }
 
-}  // namespace
+}  // namespace airdata_fdi_hf_indicator_test
 }  // namespace fdi

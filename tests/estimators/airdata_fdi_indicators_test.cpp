@@ -17,7 +17,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_indicators_test {
 
 const double kNone = std::nan("");
 
@@ -219,5 +219,5 @@ TEST(AirdataFdiClDetector, AFrozenBclDetectsNothing) {
   EXPECT_TRUE(std::isnan(det.t_first_detection()));
 }
 
-}  // namespace
+}  // namespace airdata_fdi_indicators_test
 }  // namespace fdi

@@ -9,7 +9,7 @@
 #include "fdi/estimators/airdata_fdi_reconfiguration.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_reconfiguration_test {
 
 constexpr int kPs = airdata_quantity_index(AirdataQuantity::ps);
 constexpr int kPt = airdata_quantity_index(AirdataQuantity::pt);
@@ -240,5 +240,5 @@ TEST(AirdataFdiReconfiguration, ResetClearsEverything) {
   EXPECT_FALSE(r.suspended(2.0));
 }
 
-}  // namespace
+}  // namespace airdata_fdi_reconfiguration_test
 }  // namespace fdi

@@ -11,7 +11,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_residuals_test {
 
 // A transport at cruise: the measured quantities of eqs. (9) all consistent with Mach M.
 struct Point {
@@ -151,5 +151,5 @@ TEST(AirdataFdiResiduals, ParamsValidation) {
   EXPECT_EQ(why, "residuals.ts_error_K must be >= 0, got -1");
 }
 
-}  // namespace
+}  // namespace airdata_fdi_residuals_test
 }  // namespace fdi

@@ -8,7 +8,7 @@
 #include "fdi/estimators/airdata_fdi_scheme.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_scheme_test {
 
 struct Step {
   double t;
@@ -200,5 +200,5 @@ TEST(AirdataFdiScheme, VerdictNames) {
   EXPECT_STREQ(airdata_fdi_verdict_name(AirdataFdiVerdict::ps), "ps");
 }
 
-}  // namespace
+}  // namespace airdata_fdi_scheme_test
 }  // namespace fdi

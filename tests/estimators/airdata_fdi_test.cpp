@@ -13,7 +13,7 @@
 #include "fdi/estimators/airdata_fdi.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_test {
 
 using test::ScriptedFault;
 using test::ScriptedWorld;
@@ -428,5 +428,5 @@ TEST(AirdataFdi, StepIsAllocationFree) {
   EXPECT_EQ(test::allocation_count() - before, 0u);
 }
 
-}  // namespace
+}  // namespace airdata_fdi_test
 }  // namespace fdi

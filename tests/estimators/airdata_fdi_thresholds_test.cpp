@@ -11,7 +11,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_fdi_thresholds_test {
 
 TEST(AirdataFdiThresholds, ClThresholdByMachAndConfiguration) {
   const AirdataFdiClThresholdParams p;
@@ -152,5 +152,5 @@ TEST(AirdataFdiThresholds, ParamsValidation) {
   EXPECT_EQ(why, "scheme.identify_timeout_s must be >= 0, got -1");
 }
 
-}  // namespace
+}  // namespace airdata_fdi_thresholds_test
 }  // namespace fdi

@@ -17,7 +17,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_lift_mach_sensitivity_test {
 
 const AirdataLiftModel& b747() {
   static const AirdataLiftModel m(load_aircraft_file(test::source_path("scenarios/aircraft/b747.yaml")));
@@ -82,5 +82,5 @@ TEST(AirdataLiftMachSensitivity, BlendedClimbSeesLessThanHalfOfAMachError) {
               lift_equation_mach_share(0.50, 0.80));
 }
 
-}  // namespace
+}  // namespace airdata_lift_mach_sensitivity_test
 }  // namespace fdi

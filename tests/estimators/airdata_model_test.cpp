@@ -19,7 +19,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_model_test {
 
 using namespace airdata;
 
@@ -196,5 +196,5 @@ TEST(AirdataLiftModel, ReproducesTheNominalAerodynamicModel) {
   EXPECT_TRUE(rcam_lift().fixed_density_kgpm3().has_value());
 }
 
-}  // namespace
+}  // namespace airdata_model_test
 }  // namespace fdi

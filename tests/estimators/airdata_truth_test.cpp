@@ -20,7 +20,7 @@
 #include "fdi/models/sensors/local_flow.hpp"
 
 namespace fdi {
-namespace {
+namespace airdata_truth_test {
 
 using namespace airdata;
 
@@ -164,5 +164,5 @@ TEST(AirdataTruth, NoiseFreeProbesAreReproducedThroughTheInputConditioning) {
   EXPECT_LT(worst[5], 0.06);
 }
 
-}  // namespace
+}  // namespace airdata_truth_test
 }  // namespace fdi

@@ -8,7 +8,7 @@
 #include "fdi/estimators/chi_square.hpp"
 
 namespace fdi {
-namespace {
+namespace chi_square_test {
 
 struct TableValue {
   double p, dof, x;
@@ -54,5 +54,5 @@ TEST(ChiSquare, NormalQuantileMatchesTables) {
   EXPECT_NEAR(normal_quantile(0.5), 0.0, 1e-16);
 }
 
-}  // namespace
+}  // namespace chi_square_test
 }  // namespace fdi

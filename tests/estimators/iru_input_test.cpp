@@ -11,7 +11,7 @@
 #include "fdi/estimators/iru_input.hpp"
 
 namespace fdi {
-namespace {
+namespace iru_input_test {
 
 TEST(IruInput, LeverArmCorrectionRecoversTheSpecificForceAtTheCg) {
   const FlightSpec spec = test::flight_spec("pitch-up", 40.0);
@@ -54,5 +54,5 @@ TEST(IruInput, LeverArmCorrectionRecoversTheSpecificForceAtTheCg) {
   EXPECT_LT(worst_wdot, 0.05 * max_wdot);
 }
 
-}  // namespace
+}  // namespace iru_input_test
 }  // namespace fdi

@@ -17,7 +17,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_aekf_behaviour_test {
 
 constexpr double kRate = 100.0, kV = 236.0, kAlpha = 0.05, kG = 9.80665;
 const int kAlpha0 = KinematicFilter::slots_of_state(kin::kAlpha).first;
@@ -299,5 +299,5 @@ TEST(EkfChi2Behaviour, DetectsASingleBiasedSensorAndOptionallyRejectsIt) {
   }
 }
 
-}  // namespace
+}  // namespace kinematic_aekf_behaviour_test
 }  // namespace fdi

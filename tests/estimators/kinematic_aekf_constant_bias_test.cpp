@@ -18,7 +18,7 @@
 #include "fdi/estimators/kinematic_aekf.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_aekf_constant_bias_test {
 
 constexpr double kSettle = 15.0;         // s: every window full, the fusion weights settled
 constexpr double kBiasInSigmas = 3.0;    // b_3 = 3 sqrt(R)
@@ -143,5 +143,5 @@ TEST_F(ConstantBias, TheWindowAveragesTheNoiseButNotTheBias) {
   EXPECT_NEAR(short_w.sd / long_w.sd, std::sqrt(100.0 / 25.0), 0.5);
 }
 
-}  // namespace
+}  // namespace kinematic_aekf_constant_bias_test
 }  // namespace fdi

@@ -16,7 +16,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_aekf_fault_test {
 
 constexpr double kOnset = 30.0;  // every Van Eykeren & Chu case file's onset_s
 const int kAlpha0 = KinematicFilter::slots_of_state(kin::kAlpha).first;
@@ -192,5 +192,5 @@ TEST_F(SeedZeroFaults, FusionModesAAndBGiveTheSameEstimate) {
   }
 }
 
-}  // namespace
+}  // namespace kinematic_aekf_fault_test
 }  // namespace fdi

@@ -17,7 +17,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_aekf_long_flight_test {
 
 constexpr double kDuration = 1800.0;
 constexpr double kSettle = 10.0;  // the windows fill and the initial P is forgotten
@@ -186,5 +186,5 @@ TEST_F(LongCruise, StandardEkfNisOnTheLongFlight) {
   for (int i = 0; i < kKinematicSlots; ++i) EXPECT_LT(chi_.mean_score(i), 2.0) << i;
 }
 
-}  // namespace
+}  // namespace kinematic_aekf_long_flight_test
 }  // namespace fdi

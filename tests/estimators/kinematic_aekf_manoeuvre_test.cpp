@@ -15,7 +15,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_aekf_manoeuvre_test {
 
 const int kAlpha0 = KinematicFilter::slots_of_state(kin::kAlpha).first;
 
@@ -118,5 +118,5 @@ TEST(KinematicAekfManoeuvres, SideslipNoFalseAlarm) {
   }
 }
 
-}  // namespace
+}  // namespace kinematic_aekf_manoeuvre_test
 }  // namespace fdi

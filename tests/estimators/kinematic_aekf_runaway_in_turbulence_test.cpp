@@ -24,7 +24,7 @@
 #include "fdi/models/dryden_turbulence.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_aekf_runaway_in_turbulence_test {
 
 constexpr double kOnset = 14.0;  // s: the vane windows (6.25 s) full, the filter settled
 constexpr int kLanes = 24;
@@ -191,5 +191,5 @@ TEST_F(RunawayInTurbulence, TheHealthyVaneLosesTheRaceOnlyWhereTheEstimateFollow
   EXPECT_EQ(high.healthy_flagged, 0);
 }
 
-}  // namespace
+}  // namespace kinematic_aekf_runaway_in_turbulence_test
 }  // namespace fdi

@@ -10,7 +10,7 @@
 #include "fdi/models/random.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_ekf_test {
 
 constexpr double kG = 9.80665;
 
@@ -131,5 +131,5 @@ TEST(KinematicEkf, DiscreteProcessNoiseMatchesMonteCarloOfHeldInputNoise) {
   EXPECT_NEAR(rho_mc, rho, 5.0 / std::sqrt(n));
 }
 
-}  // namespace
+}  // namespace kinematic_ekf_test
 }  // namespace fdi

@@ -15,7 +15,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_filter_consistency_test {
 
 constexpr double kSettle = 10.0;
 constexpr int kWindow = 100;  // EkfChi2Params{}.window_samples
@@ -118,5 +118,5 @@ TEST_F(WhiteNoiseCruise, AlphaEstimateIsBetterThanOneSensor) {
   std::printf("alpha rms error %.4f deg (one vane: %.3f deg)\n", rms * kRadToDeg, budget_[Channel::alpha].noise_sigma * kRadToDeg);
 }
 
-}  // namespace
+}  // namespace kinematic_filter_consistency_test
 }  // namespace fdi

@@ -7,7 +7,7 @@
 #include "fdi/models/random.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_jacobian_test {
 
 struct Point {
   KinematicState x;
@@ -72,5 +72,5 @@ TEST(KinematicJacobian, GIsTheExactInputDerivative) {
   }
 }
 
-}  // namespace
+}  // namespace kinematic_jacobian_test
 }  // namespace fdi

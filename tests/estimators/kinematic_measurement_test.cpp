@@ -11,7 +11,7 @@
 #include "fdi/models/sensors/local_flow.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_measurement_test {
 
 constexpr double kG = 9.80665;
 
@@ -90,5 +90,5 @@ TEST(KinematicMeasurement, AngleInnovationsWrap) {
   EXPECT_NEAR(measurement_innovation(v, 10.0, 3.0), 7.0, 0.0);
 }
 
-}  // namespace
+}  // namespace kinematic_measurement_test
 }  // namespace fdi

@@ -9,7 +9,7 @@
 #include "fdi/models/attitude.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_model_test {
 
 TEST(KinematicModel, MatchesBodyAxisNewtonAndQuaternionKinematics) {
   std::mt19937_64 rng(7);
@@ -42,5 +42,5 @@ TEST(KinematicModel, MatchesBodyAxisNewtonAndQuaternionKinematics) {
   }
 }
 
-}  // namespace
+}  // namespace kinematic_model_test
 }  // namespace fdi

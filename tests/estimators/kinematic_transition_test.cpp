@@ -9,7 +9,7 @@
 #include "fdi/estimators/kinematic_ekf.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_transition_test {
 
 constexpr double kV0 = 120.0;
 
@@ -63,5 +63,5 @@ TEST(KinematicTransition, MatchesEigenMatrixExponentialAtTheFilterRate) {
   EXPECT_LT(scaled(kinematic_transition(F, dt).phi - ref).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-}  // namespace
+}  // namespace kinematic_transition_test
 }  // namespace fdi

@@ -11,7 +11,7 @@
 #include "fdi/models/sensors/first_order_lag.hpp"
 
 namespace fdi {
-namespace {
+namespace measurement_noise_test {
 
 TEST(MeasurementNoise, VtasVarianceMatchesTheSuitesPropagation) {
   AirDataSpec spec;  // the default suite's probes
@@ -58,5 +58,5 @@ TEST(MeasurementNoise, LagFactorMatchesWhiteNoiseThroughTheSimulatedLag) {
   EXPECT_EQ(lag_noise_factor(ChannelErrorSpec{}), 1.0);
 }
 
-}  // namespace
+}  // namespace measurement_noise_test
 }  // namespace fdi

@@ -12,7 +12,7 @@
 #include "fdi/models/random.hpp"
 
 namespace fdi {
-namespace {
+namespace moving_mean_test {
 
 double direct_mean(const std::deque<double>& w) {
   return std::accumulate(w.begin(), w.end(), 0.0) / static_cast<double>(w.size());
@@ -92,5 +92,5 @@ TEST(MovingMean, RecoversFromOutliersInAWindowThatIsNoPowerOfTwo) {
   check_long_stream(37, 1.0e4, 1.0e6);
 }
 
-}  // namespace
+}  // namespace moving_mean_test
 }  // namespace fdi

@@ -8,7 +8,7 @@
 #include "fdi/models/random.hpp"
 
 namespace fdi {
-namespace {
+namespace rate_differentiator_test {
 
 TEST(RateDifferentiator, ExactOnARamp) {
   RateDifferentiator d(8);
@@ -61,5 +61,5 @@ TEST(RateDifferentiator, NoiseGainIsTheStatedOne) {
   EXPECT_NEAR(std::sqrt(sum2 / m), expected, 0.05 * expected);
 }
 
-}  // namespace
+}  // namespace rate_differentiator_test
 }  // namespace fdi

@@ -12,7 +12,7 @@
 #include "fdi/estimators/sensor_monitor.hpp"
 
 namespace fdi {
-namespace {
+namespace sensor_monitor_test {
 
 constexpr double kN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDt = 0.01;  // 100 Hz, a step that is not exact in binary on purpose
@@ -169,5 +169,5 @@ TEST(SensorMonitor, ParamsValidationSaysWhatIsWrong) {
   EXPECT_TRUE(p.is_valid(nullptr));
 }
 
-}  // namespace
+}  // namespace sensor_monitor_test
 }  // namespace fdi

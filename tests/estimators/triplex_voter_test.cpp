@@ -15,7 +15,7 @@
 #include "fdi/models/random.hpp"
 
 namespace fdi {
-namespace {
+namespace triplex_voter_test {
 
 constexpr double kRate = 100.0;
 constexpr double kDt = 1.0 / kRate;
@@ -406,5 +406,5 @@ TEST(TriplexVoter, InvalidParamsAreRefusedWithTheirReason) {
   }
 }
 
-}  // namespace
+}  // namespace triplex_voter_test
 }  // namespace fdi

@@ -15,7 +15,7 @@
 #include "sensor_test_flight.hpp"
 
 namespace fdi {
-namespace {
+namespace adiru_test {
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
@@ -191,5 +191,5 @@ TEST(Adiru, SpeedNoiseIsThePropagatedProbeNoise) {
               0.1, 0.04);
 }
 
-}  // namespace
+}  // namespace adiru_test
 }  // namespace fdi

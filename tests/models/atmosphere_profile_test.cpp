@@ -14,7 +14,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace atmosphere_profile_test {
 
 AtmosphereProfile steep_profile() {
   AtmosphereProfile p;
@@ -114,5 +114,5 @@ TEST(AtmosphereProfile, ReachesTheTruthAtEverySampleAndTheAutopilotFliesTheSched
   EXPECT_NEAR(tr.samples.front().cas_mps / kKtToMps, 160.0, 0.2);
 }
 
-}  // namespace
+}  // namespace atmosphere_profile_test
 }  // namespace fdi

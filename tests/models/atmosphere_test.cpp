@@ -9,7 +9,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace atmosphere_test {
 
 struct IcaoRow {
   double h_m, T_K, p_Pa, rho;
@@ -133,5 +133,5 @@ TEST(AirData, ImpactPressureTendsToDynamicPressureAtLowSpeed) {
   EXPECT_NEAR(qc / q, 1.0 + m * m / 4.0, 1e-5);
 }
 
-}  // namespace
+}  // namespace atmosphere_test
 }  // namespace fdi

@@ -6,7 +6,7 @@
 #include "fdi/models/constants.hpp"
 
 namespace fdi {
-namespace {
+namespace attitude_test {
 
 TEST(Attitude, EulerRoundTripsThroughTheQuaternion) {
   for (double phi : {-2.5, -0.4, 0.0, 0.7, 3.0})
@@ -63,5 +63,5 @@ TEST(Attitude, NormCorrectionIsRadialAndLeavesTheAttitudeAlone) {
   EXPECT_NEAR(r1.psi, r0.psi, 1e-14);
 }
 
-}  // namespace
+}  // namespace attitude_test
 }  // namespace fdi

@@ -16,7 +16,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace autopilot_climb_test {
 
 constexpr double kt = kKtToMps, ft = kFtToM;
 
@@ -207,5 +207,5 @@ TEST(ScheduledClimb, PointsWithoutLevelFlightAreListedAndAScheduleWithoutAnyIsRe
   }
 }
 
-}  // namespace
+}  // namespace autopilot_climb_test
 }  // namespace fdi

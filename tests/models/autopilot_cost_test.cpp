@@ -22,7 +22,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace autopilot_cost_test {
 
 constexpr double kPeriodS = 0.01;
 
@@ -187,5 +187,5 @@ TEST(AutopilotCost, ContinuousAgainstADiscrete100HzLaw) {
   EXPECT_LT(3 * c.rhs_evals, rs.rhs_evals);
 }
 
-}  // namespace
+}  // namespace autopilot_cost_test
 }  // namespace fdi

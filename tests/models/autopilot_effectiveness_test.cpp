@@ -10,7 +10,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace autopilot_effectiveness_test {
 
 // Relative agreement of two numbers.
 double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), std::abs(b)); }
@@ -74,5 +74,5 @@ TEST(AutopilotEffectiveness, ScheduleInterpolatesInMachAndHoldsBeyondItsEnds) {
   EXPECT_DOUBLE_EQ(s.at(0.7).pitch_per_elevator, -2.0);
 }
 
-}  // namespace
+}  // namespace autopilot_effectiveness_test
 }  // namespace fdi

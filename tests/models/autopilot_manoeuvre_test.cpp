@@ -15,7 +15,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace autopilot_manoeuvre_test {
 
 Trajectory fly(std::vector<Manoeuvre> ms, double duration_s, std::vector<ControlInput> inputs = {},
                FlightSpec spec = test::approach_spec()) {
@@ -318,5 +318,5 @@ TEST(AutopilotManoeuvres, SameGainsFlyTheB747AtCruise) {
   EXPECT_LT(std::max(-v.lo, v.hi), 1.0);
 }
 
-}  // namespace
+}  // namespace autopilot_manoeuvre_test
 }  // namespace fdi

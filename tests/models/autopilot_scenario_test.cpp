@@ -13,7 +13,7 @@
 #include "test_support.hpp"
 
 namespace fdi {
-namespace {
+namespace autopilot_scenario_test {
 
 const char* kFile = "scenarios/flights/rcam-manoeuvres.yaml";
 
@@ -65,5 +65,5 @@ TEST(RcamManoeuvresFlight, HeadlineNumbers) {
   EXPECT_NEAR(last.tas_mps, 80.0, 0.1);
 }
 
-}  // namespace
+}  // namespace autopilot_scenario_test
 }  // namespace fdi

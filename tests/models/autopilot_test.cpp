@@ -15,7 +15,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace autopilot_test {
 
 // The approach flight (RCAM, 80 m/s, 600 m) with the autopilot engaged, its doublets kept or not.
 PreparedFlight approach_with_autopilot(bool keep_doublets, AutopilotParams ap = {},
@@ -230,5 +230,5 @@ TEST(Autopilot, RefusesWhatItCannotFly) {
             "autopilot: a climb needs the altitude hold (it captures the target altitude)");
 }
 
-}  // namespace
+}  // namespace autopilot_test
 }  // namespace fdi

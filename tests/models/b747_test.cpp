@@ -16,7 +16,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace b747_test {
 
 AircraftParams b747_params() { return load_aircraft_file(test::source_path("scenarios/aircraft/b747.yaml")); }
 
@@ -367,5 +367,5 @@ TEST(B747Flight, CruiseDoubletStaysBounded) {
   EXPECT_LT(dphi, 1e-9);  // symmetric: no lateral motion
 }
 
-}  // namespace
+}  // namespace b747_test
 }  // namespace fdi

@@ -16,7 +16,7 @@
 #include "fdi/models/dryden_turbulence.hpp"
 
 namespace fdi {
-namespace {
+namespace dryden_turbulence_test {
 
 using TI = TurbulenceIntensity;
 
@@ -588,5 +588,5 @@ TEST(DrydenSpec, RefusesBadSpecsWithReasons) {
   EXPECT_THROW(f.terms(4), std::out_of_range);
 }
 
-}  // namespace
+}  // namespace dryden_turbulence_test
 }  // namespace fdi

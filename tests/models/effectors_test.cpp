@@ -7,7 +7,7 @@
 #include "fdi/models/engine.hpp"
 
 namespace fdi {
-namespace {
+namespace effectors_test {
 
 TEST(Actuator, IsAFirstOrderLagWithinItsLimits) {
   const ActuatorParams a{-0.4, 0.2, 0.3, 0.15};
@@ -64,5 +64,5 @@ TEST(ControlSchedule, ShapesAndBreakpoints) {
   EXPECT_EQ(s.breakpoints(11.0, 21.0), (std::vector<double>{11.5, 13.0, 20.0}));
 }
 
-}  // namespace
+}  // namespace effectors_test
 }  // namespace fdi

@@ -10,7 +10,7 @@
 #include "fdi/models/faults/fault_injector.hpp"
 
 namespace fdi {
-namespace {
+namespace fault_realisation_test {
 
 using test::fault_test_ranges;
 using test::one_fault;
@@ -144,5 +144,5 @@ TEST(FaultRealisation, AFaultsStreamDoesNotDependOnTheOtherFaults) {
   for (std::size_t k = 0; k < sa.size(); ++k) ASSERT_EQ(sa[k].value, sb[k].value);
 }
 
-}  // namespace
+}  // namespace fault_realisation_test
 }  // namespace fdi

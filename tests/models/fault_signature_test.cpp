@@ -12,7 +12,7 @@
 #include "fdi/models/faults/fault_injector.hpp"
 
 namespace fdi {
-namespace {
+namespace fault_signature_test {
 
 using test::fault_test_ranges;
 using test::one_fault;
@@ -281,5 +281,5 @@ TEST(FaultInjectorDispatch, RefusesAnInvalidCase) {
   EXPECT_THROW(FaultInjector(one_fault(r), fault_test_ranges(), 1), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace fault_signature_test
 }  // namespace fdi

@@ -6,7 +6,7 @@
 #include "fdi/models/faults/fault_spec.hpp"
 
 namespace fdi {
-namespace {
+namespace fault_spec_test {
 
 std::string why_invalid(const FaultSpec& f) {
   std::string why;
@@ -67,5 +67,5 @@ TEST(FaultTypeNames, RoundTrip) {
   EXPECT_FALSE(fault_type_from_name("wobble"));
 }
 
-}  // namespace
+}  // namespace fault_spec_test
 }  // namespace fdi

@@ -12,7 +12,7 @@
 #include "fdi/models/faults/fault_injector.hpp"
 
 namespace fdi {
-namespace {
+namespace fault_statistics_test {
 
 using test::fault_test_ranges;
 using test::one_fault;
@@ -145,5 +145,5 @@ TEST(FaultSpikes, LastTheirDuration) {
   for (const auto& r : runs) EXPECT_EQ(r.samples, 20) << "spike at t = " << r.t;
 }
 
-}  // namespace
+}  // namespace fault_statistics_test
 }  // namespace fdi

@@ -8,7 +8,7 @@
 #include "fdi/models/faults/fault_units.hpp"
 
 namespace fdi {
-namespace {
+namespace fault_units_test {
 
 using test::fault_test_ranges;
 using test::one_fault;
@@ -68,5 +68,5 @@ TEST(FaultUnits, PercentNeedsARange) {
   EXPECT_NO_THROW(fault_unit_scale(FaultUnit::si, none));
 }
 
-}  // namespace
+}  // namespace fault_units_test
 }  // namespace fdi

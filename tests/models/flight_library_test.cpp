@@ -16,7 +16,7 @@
 #include "kinematic_residual.hpp"
 
 namespace fdi {
-namespace {
+namespace flight_library_test {
 
 struct Headline {
   double alpha_min = 1e9, alpha_max = -1e9, beta_max = 0.0, phi_max = 0.0;
@@ -168,5 +168,5 @@ TEST(FlightLibrary, ApproachAndRcamManoeuvresRunWithTheIdentity) {
   EXPECT_GT(m.beta_max, 4.9);
 }
 
-}  // namespace
+}  // namespace flight_library_test
 }  // namespace fdi

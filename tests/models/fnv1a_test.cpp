@@ -5,7 +5,7 @@
 #include "fdi/models/fnv1a.hpp"
 
 namespace fdi {
-namespace {
+namespace fnv1a_test {
 
 TEST(Fnv1a64, PublishedTestVectors) {
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
@@ -22,5 +22,5 @@ TEST(Fnv1a64, AHashContinuedOverTheRestIsTheHashOfTheWhole) {
   EXPECT_EQ(fnv1a64("\xff"), (kFnv1a64OffsetBasis ^ 0xffULL) * kFnv1a64Prime);
 }
 
-}  // namespace
+}  // namespace fnv1a_test
 }  // namespace fdi

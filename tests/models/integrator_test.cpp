@@ -9,7 +9,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace integrator_test {
 
 Trajectory fly(IntegratorMethod m, double rtol = 1e-8, bool restarts = true) {
   PreparedFlight f = prepare_flight(test::approach_spec());
@@ -173,5 +173,5 @@ TEST(IntegratorErrors, InvalidOptionsAreRefusedBeforeRunning) {
   EXPECT_EQ(t.error->reason, "integrator: rtol must lie in (0, 1e-2)");
 }
 
-}  // namespace
+}  // namespace integrator_test
 }  // namespace fdi

@@ -11,7 +11,7 @@
 #include "sensor_test_flight.hpp"
 
 namespace fdi {
-namespace {
+namespace iru_test {
 
 // The rigid-body transfer written out by components, independently of Eigen's cross product.
 Vec3 transfer(const TruthSample& s, const Vec3& r) {
@@ -139,5 +139,5 @@ TEST(IruMisalignment, RotatesWhatTheIruSensesByTheRunsDraw) {
   EXPECT_NEAR(m(Channel::psi), e.psi, 1e-15);
 }
 
-}  // namespace
+}  // namespace iru_test
 }  // namespace fdi

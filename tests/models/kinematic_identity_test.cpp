@@ -15,7 +15,7 @@
 #include "kinematic_residual.hpp"
 
 namespace fdi {
-namespace {
+namespace kinematic_identity_test {
 
 struct Worst {
   double rel[5] = {0, 0, 0, 0, 0};
@@ -219,5 +219,5 @@ TEST(KinematicIdentity, IruSpecificForceIsTheAccelerationOfTheIruPoint) {
   EXPECT_LT(worst, 2e-3);  // m/s^2, against accelerations of order 1
 }
 
-}  // namespace
+}  // namespace kinematic_identity_test
 }  // namespace fdi

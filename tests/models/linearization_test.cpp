@@ -13,7 +13,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace linearization_test {
 
 // A 2x2 block with eigenvalues -zeta w +- i w sqrt(1 - zeta^2).
 Eigen::Matrix2d oscillator(double omega, double zeta) {
@@ -232,5 +232,5 @@ TEST(Linearize, AStateTheRightHandSideRefusesIsAnError) {
                LinearizationError);
 }
 
-}  // namespace
+}  // namespace linearization_test
 }  // namespace fdi

@@ -12,7 +12,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace mean_air_motion_test {
 
 Trajectory takeoff_climb(bool turbulence, double duration_s, double rate_hz = 100.0) {
   FlightSpec spec = load_flight_file(test::source_path("scenarios/flights/takeoff-climb.yaml"));
@@ -69,5 +69,5 @@ TEST(MeanAirMotion, InTurbulenceIsTheGroundVelocityLessTheMeanWind) {
   EXPECT_LT(tas_err, 2e-4 * tas_rate_max) << tas_rate_max;
 }
 
-}  // namespace
+}  // namespace mean_air_motion_test
 }  // namespace fdi

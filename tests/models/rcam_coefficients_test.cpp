@@ -9,7 +9,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace rcam_coefficients_test {
 
 TEST(RcamCoefficients, MatchHandComputedValuesAtAnAsymmetricState) {
   const RcamAero aero(RcamAeroParams{});
@@ -75,5 +75,5 @@ TEST(RcamCoefficients, LateralEffectorsActWithTheirDocumentedSigns) {
   EXPECT_GT(engines.omega_dot_body.z(), 0.0);
 }
 
-}  // namespace
+}  // namespace rcam_coefficients_test
 }  // namespace fdi

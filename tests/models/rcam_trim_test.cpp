@@ -7,7 +7,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace rcam_trim_test {
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
@@ -97,5 +97,5 @@ TEST(RcamTrim, IsaDensityMakesAltitudeMatterAndConstantDensityDoesNot) {
   EXPECT_LT(rel(ch.commands.throttle[0], 0.0820834), 1e-4);
 }
 
-}  // namespace
+}  // namespace rcam_trim_test
 }  // namespace fdi

@@ -12,7 +12,7 @@
 #include "fdi/models/sensors/gauss_markov.hpp"
 
 namespace fdi {
-namespace {
+namespace sensor_noise_test {
 
 struct Moments {
   double mean = 0.0, sigma = 0.0, rho1 = 0.0;  // rho1: lag-1 autocorrelation
@@ -158,5 +158,5 @@ TEST(PerRunDraws, HaveTheSpecSigmaAcrossRuns) {
   EXPECT_DOUBLE_EQ(y0, 2.0 * (1.0 + p.scale_error()) + p.turn_on_bias());
 }
 
-}  // namespace
+}  // namespace sensor_noise_test
 }  // namespace fdi

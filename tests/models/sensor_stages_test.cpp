@@ -14,7 +14,7 @@
 #include "fdi/models/sensors/sample_clock.hpp"
 
 namespace fdi {
-namespace {
+namespace sensor_stages_test {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -236,5 +236,5 @@ TEST(ChannelSpec, RefusesWhatThePipelineCannotRun) {
   EXPECT_FALSE(c.is_valid(&why));
 }
 
-}  // namespace
+}  // namespace sensor_stages_test
 }  // namespace fdi

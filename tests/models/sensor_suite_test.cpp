@@ -13,7 +13,7 @@
 #include "sensor_test_flight.hpp"
 
 namespace fdi {
-namespace {
+namespace sensor_suite_test {
 
 TEST(SensorSuite, EachChannelRefreshesAtItsOwnRateAndHoldsInBetween) {
   const auto& f = test::sensor_test_flight();
@@ -196,5 +196,5 @@ TEST(ErrorBudget, CarriesTheSimulatedNumbersAndTheNominalArms) {
   EXPECT_DOUBLE_EQ(error_budget(delayed, g, 100.0)[Channel::gps_vn].delay_s, 0.2);
 }
 
-}  // namespace
+}  // namespace sensor_suite_test
 }  // namespace fdi

@@ -11,7 +11,7 @@
 #include "fdi/models/speed_schedule.hpp"
 
 namespace fdi {
-namespace {
+namespace speed_schedule_test {
 
 constexpr double kt = kKtToMps, ft = kFtToM;
 
@@ -128,5 +128,5 @@ TEST(SpeedSchedule, RefusesWhatItCannotMean) {
   EXPECT_EQ(why, "CAS 0 must lie in [20, 206] m/s");
 }
 
-}  // namespace
+}  // namespace speed_schedule_test
 }  // namespace fdi

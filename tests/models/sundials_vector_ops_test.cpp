@@ -20,7 +20,7 @@
 #include "fdi/models/random.hpp"
 
 namespace fdi {
-namespace {
+namespace sundials_vector_ops_test {
 
 constexpr int kLength = 29;  // the turbulent cruise's state size
 
@@ -213,5 +213,5 @@ TEST(SundialsVectorOps, WholeIntegrationsAreBitIdentical) {
   }
 }
 
-}  // namespace
+}  // namespace sundials_vector_ops_test
 }  // namespace fdi

@@ -9,7 +9,7 @@
 #include "flight_fixture.hpp"
 
 namespace fdi {
-namespace {
+namespace trim_test {
 
 TrimRequest level(double tas, double gamma_deg = 0.0) {
   TrimRequest rq;
@@ -105,5 +105,5 @@ TEST(Trim, BadRequestsAreRefused) {
   EXPECT_EQ(trim_error(fast), "Mach 1.200 is supersonic; the air-data model is subsonic");
 }
 
-}  // namespace
+}  // namespace trim_test
 }  // namespace fdi

@@ -12,7 +12,7 @@
 #include "fdi/models/turbulence_table.hpp"
 
 namespace fdi {
-namespace {
+namespace turbulence_table_test {
 
 std::vector<Sinusoid> three_terms() {
   return {{0.7, 0.3, 1.2, -0.4}, {3.1, 2.0, 0.0, 0.5}, {11.0, -1.0, 0.05, 0.02}};
@@ -106,5 +106,5 @@ TEST(TabulatedSinusoids, FallsBackToTheSumOutsideTheTable) {
   EXPECT_THROW(TabulatedSinusoids(t, 0.0, 1.0, NAN), std::invalid_argument);
 }
 
-}  // namespace
+}  // namespace turbulence_table_test
 }  // namespace fdi
