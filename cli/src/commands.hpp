@@ -24,4 +24,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
 
+// The run seed of fdibench simulate and estimate without --seed: one, so that the two fly the same.
+inline constexpr unsigned long long kDefaultSeed = 1;
+
 }  // namespace fdi::cli

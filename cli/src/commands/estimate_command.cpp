@@ -27,8 +27,6 @@
 namespace fdi::cli {
 namespace {
 
-constexpr unsigned long long kDefaultSeed = 1;
-
 struct EstimateOptions {
   std::string flight, sensors, estimators, out;
   std::optional<std::string> faults;

@@ -22,9 +22,6 @@
 namespace fdi::cli {
 namespace {
 
-// The run seed without --seed (the same as fdibench estimate's).
-constexpr unsigned long long kDefaultSeed = 1;
-
 struct SimulateOptions {
   std::string flight;
   std::optional<std::string> out, frames, sensors, faults;
