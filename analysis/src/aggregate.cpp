@@ -1,6 +1,7 @@
 #include "fdi/analysis/aggregate.hpp"
 
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "fdi/analysis/proportion_interval.hpp"
@@ -52,9 +53,11 @@ TableRow finish(TableRow row, std::vector<double> dtps) {
 bool is_fault_free_case(std::string_view fault_case) { return fault_case.starts_with("fault-free"); }
 
 void RowAggregator::add(const RunRecord& r) {
-  const auto [it, added] = index_.try_emplace({r.fault_case, r.estimator}, counts_.size());
+  const std::string flight = by_flight_ ? r.flight : std::string();
+  const auto [it, added] = index_.try_emplace({flight, r.fault_case, r.estimator}, counts_.size());
   if (added) {
     TableRow row;
+    row.flight = flight;
     row.fault_case = r.fault_case;
     row.estimator = r.estimator;
     row.fault_free = is_fault_free_case(row.fault_case);
@@ -71,8 +74,14 @@ std::vector<TableRow> RowAggregator::rows() const {
   return rows;
 }
 
-std::vector<TableRow> aggregate(std::span<const RunRecord> runs) {
-  RowAggregator a;
+bool has_flight_rows(std::span<const TableRow> rows) {
+  for (const TableRow& r : rows)
+    if (!r.flight.empty()) return true;
+  return false;
+}
+
+std::vector<TableRow> aggregate(std::span<const RunRecord> runs, bool by_flight) {
+  RowAggregator a(by_flight);
   for (const RunRecord& r : runs) a.add(r);
   return a.rows();
 }

@@ -39,10 +39,13 @@ const std::array<CsvColumn, 17> kColumns{{
 }  // namespace
 
 std::string csv_table(std::span<const TableRow> rows) {
-  std::string out;
+  // Rows split by flight lead with a flight column; the others keep the columns they always had.
+  const bool by_flight = has_flight_rows(rows);
+  std::string out = by_flight ? "flight," : "";
   for (std::size_t i = 0; i < kColumns.size(); ++i) out += fmt::format("{}{}", i == 0 ? "" : ",", kColumns[i].name);
   out += '\n';
   for (const TableRow& r : rows) {
+    if (by_flight) out += csv_field(r.flight) + ",";
     for (std::size_t i = 0; i < kColumns.size(); ++i) out += fmt::format("{}{}", i == 0 ? "" : ",", kColumns[i].cell(r));
     out += '\n';
   }

@@ -14,9 +14,12 @@ nlohmann::ordered_json number_or_null(double x) {
 }  // namespace
 
 std::string json_table(std::span<const TableRow> rows) {
+  const bool by_flight = has_flight_rows(rows);
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const TableRow& r : rows) {
-    list.push_back({
+    // Rows split by flight lead with it; the others keep exactly their keys.
+    nlohmann::ordered_json row = by_flight ? nlohmann::ordered_json{{"flight", r.flight}} : nlohmann::ordered_json::object();
+    const nlohmann::ordered_json counts = {
         {"fault_case", r.fault_case},
         {"estimator", r.estimator},
         {"runs", r.runs},
@@ -31,7 +34,9 @@ std::string json_table(std::span<const TableRow> rows) {
         {"false_alarms", r.false_alarms},
         {"isolation_pct", number_or_null(r.isolation_pct)},
         {"failed", r.failed},
-    });
+    };
+    for (const auto& [key, value] : counts.items()) row[key] = value;
+    list.push_back(std::move(row));
   }
   return list.dump(2) + "\n";
 }

@@ -20,7 +20,8 @@ std::string escape_markdown_cell(std::string_view s) {
 }  // namespace
 
 std::string markdown_table(std::span<const TableRow> rows) {
-  const auto columns = table::text_columns();
+  const auto columns = table::text_columns(rows);
+  const std::size_t text = has_flight_rows(rows) ? 2 : 1;  // left-aligned: Flight and #
   std::string out;
   bool first = true;
   for (const auto& group : table::rows_by_estimator(rows)) {
@@ -29,7 +30,7 @@ std::string markdown_table(std::span<const TableRow> rows) {
     out += fmt::format("### {}\n\n|", escape_markdown_cell(group.front()->estimator));
     for (const auto& c : columns) out += fmt::format(" {} |", c.header);
     out += "\n|";
-    for (std::size_t i = 0; i < columns.size(); ++i) out += i == 0 ? "---|" : "---:|";
+    for (std::size_t i = 0; i < columns.size(); ++i) out += i < text ? "---|" : "---:|";
     out += '\n';
     for (const TableRow* r : group) {
       out += '|';

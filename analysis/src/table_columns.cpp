@@ -41,7 +41,12 @@ const std::array<TextColumn, 15> kColumns{{
 
 }  // namespace
 
-std::span<const TextColumn> text_columns() { return kColumns; }
+std::vector<TextColumn> text_columns(std::span<const TableRow> rows) {
+  std::vector<TextColumn> columns;
+  if (has_flight_rows(rows)) columns.push_back({"Flight", [](const TableRow& r, std::string_view) { return r.flight; }});
+  columns.insert(columns.end(), kColumns.begin(), kColumns.end());
+  return columns;
+}
 
 std::vector<std::vector<const TableRow*>> rows_by_estimator(std::span<const TableRow> rows) {
   std::vector<std::vector<const TableRow*>> groups;

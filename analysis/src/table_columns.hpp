@@ -1,6 +1,7 @@
 #pragma once
 // The columns of the human-readable tables (Markdown, LaTeX): one list, so both formats show the
-// same cells in the same order. The first five are Van Eykeren & Chu Table 2's.
+// same cells in the same order. The first five are Van Eykeren & Chu Table 2's; rows split by
+// flight have a Flight column before them.
 #include <span>
 #include <string>
 #include <string_view>
@@ -15,7 +16,7 @@ struct TextColumn {
   std::string (*cell)(const TableRow& row, std::string_view missing);
 };
 
-std::span<const TextColumn> text_columns();
+std::vector<TextColumn> text_columns(std::span<const TableRow> rows);
 
 // The estimators of `rows` in the order they first appear, each with its rows.
 std::vector<std::vector<const TableRow*>> rows_by_estimator(std::span<const TableRow> rows);

@@ -110,6 +110,38 @@ TEST(Aggregate, RowsFollowTheFirstAppearanceOfEachPair) {
   EXPECT_EQ(rows[1].runs, 2);
 }
 
+// fdibench report --by flight: the same records, one row per flight as well; the rows of a pair
+// add up to its row over every flight.
+TEST(Aggregate, ByFlightSplitsEachPairAndItsRowsAddUpToTheWholeRow) {
+  std::vector<RunRecord> runs;
+  for (const char* flight : {"cruise", "takeoff-climb", "cruise"}) {
+    RunRecord r{"case-3", "aekf", false, detected_at(0.2), 60.0, flight};
+    runs.push_back(r);
+    r.outcome = missed();
+    runs.push_back(r);
+  }
+  runs.push_back({"case-3", "aekf", false, false_alarm(detected_at(0.4, false), 1), 60.0, "takeoff-climb"});
+  const std::vector<TableRow> whole = aggregate(runs);
+  const std::vector<TableRow> split = aggregate(runs, true);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(whole[0].flight, "");
+  EXPECT_FALSE(has_flight_rows(whole));
+  ASSERT_EQ(split.size(), 2u);
+  EXPECT_TRUE(has_flight_rows(split));
+  EXPECT_EQ(split[0].flight, "cruise");
+  EXPECT_EQ(split[1].flight, "takeoff-climb");
+  EXPECT_EQ(split[0].runs, 4);
+  EXPECT_EQ(split[1].runs, 3);
+  EXPECT_EQ(split[0].missed, 2);
+  EXPECT_EQ(split[1].false_alarms, 1);
+  EXPECT_EQ(split[1].isolated, 1);
+  EXPECT_EQ(split[0].runs + split[1].runs, whole[0].runs);
+  EXPECT_EQ(split[0].detected + split[1].detected, whole[0].detected);
+  EXPECT_EQ(split[0].isolated + split[1].isolated, whole[0].isolated);
+  EXPECT_DOUBLE_EQ(split[0].detection_pct, 50.0);
+  EXPECT_DOUBLE_EQ(split[1].detection_pct, 100.0 * 2 / 3);
+}
+
 TEST(Aggregate, OnlyFailedRunsLeaveNoPercentage) {
   const std::vector<RunRecord> runs = {{"osc-1", "aekf", true, RunOutcome{}, 0.0}};
   const TableRow r = aggregate(runs).front();

@@ -71,6 +71,52 @@ std::vector<std::string> text_cells(const TableRow& r, std::string_view missing)
           std::to_string(r.failed)};
 }
 
+// Rows split by flight (fdibench report --by flight): every format leads with the flight.
+std::vector<TableRow> rows_by_flight() {
+  RunOutcome o;
+  o.fault_free = false;
+  o.detected = true;
+  o.dtp = 0.25;
+  o.isolation_correct = true;
+  const std::vector<RunRecord> runs = {{"case-3", "aekf", false, o, 60.0, "cruise"},
+                                       {"case-3", "aekf", false, o, 60.0, "climb, turn"}};
+  return aggregate(runs, true);
+}
+
+TEST(TablesByFlight, EveryFormatLeadsWithTheFlight) {
+  const std::vector<TableRow> rows = rows_by_flight();
+  ASSERT_EQ(rows.size(), 2u);
+  const std::vector<std::string> md = lines_of(markdown_table(rows));
+  ASSERT_GE(md.size(), 6u);
+  EXPECT_TRUE(md[2].starts_with("| Flight | # | Detection (%) |")) << md[2];
+  EXPECT_TRUE(md[3].starts_with("|---|---|---:|")) << md[3];
+  EXPECT_TRUE(md[4].starts_with("| cruise | case-3 | 100.0 |")) << md[4];
+  EXPECT_TRUE(md[5].starts_with("| climb, turn | case-3 | 100.0 |")) << md[5];
+
+  const std::vector<std::string> csv = lines_of(csv_table(rows));
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_TRUE(csv[0].starts_with("flight,fault_case,estimator,runs,")) << csv[0];
+  EXPECT_TRUE(csv[1].starts_with("cruise,case-3,aekf,1,")) << csv[1];
+  EXPECT_TRUE(csv[2].starts_with("\"climb, turn\",case-3,aekf,1,")) << csv[2];
+
+  const auto json = nlohmann::ordered_json::parse(json_table(rows));  // keys in the written order
+  ASSERT_EQ(json.size(), 2u);
+  EXPECT_EQ(json[1]["flight"], "climb, turn");
+  EXPECT_EQ(json[1].begin().key(), "flight");
+  EXPECT_EQ(json[1]["fault_case"], "case-3");
+
+  const std::string latex = latex_table(rows);
+  EXPECT_NE(latex.find("\\begin{tabular}{llrrrrrrrrrrrrrr}"), std::string::npos) << latex;
+  EXPECT_NE(latex.find("Flight & \\# & Detection"), std::string::npos) << latex;
+}
+
+TEST(TablesByFlight, RowsOverEveryFlightKeepTheirColumns) {
+  const std::vector<TableRow> rows = sample_rows();
+  EXPECT_TRUE(csv_table(rows).starts_with("fault_case,estimator,"));
+  EXPECT_FALSE(nlohmann::json::parse(json_table(rows))[0].contains("flight"));
+  EXPECT_TRUE(markdown_table(rows).find("| Flight |") == std::string::npos);
+}
+
 TEST(TableNumbers, PrintLikeVanEykerenChuTable2) {
   EXPECT_EQ(format_significant(0.0063, 2, "-"), "0.0063");
   EXPECT_EQ(format_significant(0.16, 2, "-"), "0.16");

@@ -23,6 +23,7 @@ void for_each_record(const ResultsStore& store, const std::function<void(const R
           if (!estimators) estimators = store.estimator_names();
           for (const std::string& name : *estimators) {
             RunRecord rec;
+            rec.flight = r.flight;
             rec.fault_case = r.fault_case;
             rec.estimator = name;
             rec.failed = true;
@@ -33,6 +34,7 @@ void for_each_record(const ResultsStore& store, const std::function<void(const R
         for (const auto& e : r.estimators) {
           const RunScore score = score_from_json(e.score_json);
           RunRecord rec;
+          rec.flight = r.flight;
           rec.fault_case = r.fault_case;
           rec.estimator = e.estimator;
           rec.outcome = score.outcome;
@@ -52,14 +54,15 @@ std::vector<RunRecord> analysis_records(const ResultsStore& store) {
   return out;
 }
 
-std::vector<TableRow> report_rows(const ResultsStore& store) {
+std::vector<TableRow> report_rows(const ResultsStore& store, bool by_flight) {
   // The records are streamed into the rows' counts, never kept (bench/README.md, peak_rss).
-  RowAggregator rows;
+  RowAggregator rows(by_flight);
   for_each_record(store, [&](const RunRecord& r) { rows.add(r); });
   std::vector<TableRow> out = rows.rows();
   // Fault cases by name, the fault-free sets last; estimators in the campaign's order. Sorting
   // the rows (stable: in the order their pairs first appear) gives the rows of the records sorted.
   std::stable_sort(out.begin(), out.end(), [](const TableRow& a, const TableRow& b) {
+    if (a.flight != b.flight) return a.flight < b.flight;
     const bool fa = is_fault_free_case(a.fault_case), fb = is_fault_free_case(b.fault_case);
     if (fa != fb) return fb;
     return a.fault_case < b.fault_case;

@@ -172,6 +172,7 @@ Command add_report_command(CLI::App& app) {
     std::string db, format = "md", out;
     std::vector<double> estimation_lambdas;  // lambda_CAS (kt), lambda_alpha (deg)
     bool by_fault_case = false;
+    std::string by;  // "flight": the rows split by flight
   };
   auto o = std::make_shared<Opt>();
   CLI::App* sub = app.add_subcommand("report", "Print the detection / DTP / false-alarm tables of a results database");
@@ -185,10 +186,18 @@ Command add_report_command(CLI::App& app) {
                   "md or json)")
       ->expected(2);
   sub->add_flag("--by-fault-case", o->by_fault_case, "With --estimation-errors: one row per fault case too");
+  sub->add_option("--by", o->by,
+                  "flight: one block of rows per flight (fault case x estimator on that flight alone), in every "
+                  "format: a table averaged over the flights of an envelope hides a failure in one phase of flight")
+      ->check(CLI::IsMember({"flight"}));
   sub->footer("Computed from the database only. docs/analysis.md defines every column.");
   return [o]() -> int {
     const ResultsStore store(o->db, ResultsStore::Mode::read);
     std::string table;
+    if (!o->by.empty() && !o->estimation_lambdas.empty()) {
+      std::cerr << "error: --by flight splits the detection tables; the --estimation-errors rows are per flight already\n";
+      return kExitUsage;
+    }
     if (!o->estimation_lambdas.empty()) {
       EstimationTableParams p;
       p.lambda_cas_mps = o->estimation_lambdas[0] * kKtToMps;
@@ -202,7 +211,7 @@ Command add_report_command(CLI::App& app) {
       const auto rows = estimation_table(estimation_records(store), p);
       table = o->format == "json" ? estimation_table_json(rows, p) : estimation_table_markdown(rows, p);
     } else {
-      table = write_table(report_rows(store), *table_format_from_name(o->format));
+      table = write_table(report_rows(store, o->by == "flight"), *table_format_from_name(o->format));
     }
     if (o->out.empty()) {
       std::cout << table;

@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -20,9 +21,11 @@ struct RunRecord {
   bool failed = false;  // the simulation or the estimator failed: `outcome` is not used
   RunOutcome outcome;
   double flight_time_s = 0.0;
+  std::string flight;  // the run's flight (its name in the campaign)
 };
 
 struct TableRow {
+  std::string flight;  // the rows split by flight (fdibench report --by flight); empty: every flight
   std::string fault_case;
   std::string estimator;
   bool fault_free = false;  // is_fault_free_case(fault_case)
@@ -51,19 +54,26 @@ struct TableRow {
 // The fault-free set: a fault case whose name starts with "fault-free".
 bool is_fault_free_case(std::string_view fault_case);
 
-// One row per (fault case, estimator), in the order the pairs first appear in `runs`.
-std::vector<TableRow> aggregate(std::span<const RunRecord> runs);
+// One row per (fault case, estimator), in the order the pairs first appear in `runs`; with
+// `by_flight`, one per (flight, fault case, estimator): a table averaged over flights hides a
+// failure in one phase of flight.
+std::vector<TableRow> aggregate(std::span<const RunRecord> runs, bool by_flight = false);
+
+// Rows split by flight: does any row name one?
+bool has_flight_rows(std::span<const TableRow> rows);
 
 // The same rows, one record at a time: a report streamed from a results database keeps the
 // counts of each row and the DTP of each detected run, not the records (memory stays flat as a
 // campaign grows).
 class RowAggregator {
  public:
+  explicit RowAggregator(bool by_flight = false) : by_flight_(by_flight) {}
   void add(const RunRecord& r);
   std::vector<TableRow> rows() const;  // = aggregate() of the records added, in their order
 
  private:
-  std::map<std::pair<std::string, std::string>, std::size_t> index_;
+  bool by_flight_ = false;
+  std::map<std::tuple<std::string, std::string, std::string>, std::size_t> index_;  // (flight, case, estimator)
   std::vector<TableRow> counts_;           // the counts so far, of each row
   std::vector<std::vector<double>> dtps_;  // of each row
 };

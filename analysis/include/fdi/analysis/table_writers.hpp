@@ -5,7 +5,9 @@
 // numbers rounded as table_numbers.hpp says; CSV carries every column at full precision; JSON is a
 // list with one object per row and exactly the keys fault_case, estimator, runs, detection_pct,
 // detection_ci_low, detection_ci_high, dtp_mean, dtp_max, dtp_min, missed, late, false_alarms,
-// isolation_pct, failed (null where a value does not apply). docs/analysis.md shows each layout.
+// isolation_pct, failed (null where a value does not apply). Rows split by flight (TableRow::flight)
+// lead every format with the flight: a Flight column, a flight CSV column, a "flight" key.
+// docs/analysis.md shows each layout.
 #include <optional>
 #include <span>
 #include <string>

@@ -13,7 +13,9 @@ namespace fdi {
 // One analysis record per stored run x estimator (a failed run: one failed record per estimator
 // of the campaign), in run-key order.
 std::vector<RunRecord> analysis_records(const ResultsStore& store);
-std::vector<TableRow> report_rows(const ResultsStore& store);
+// The rows of fdibench report: fault cases by name, the fault-free sets last; with `by_flight`,
+// one block of them per flight, flights by name.
+std::vector<TableRow> report_rows(const ResultsStore& store, bool by_flight = false);
 
 // One estimation record per stored run x estimator (a failed run: one failed record per
 // estimator), with the run's flight and its dispersed initial Mach (NaN when the Mach was not
