@@ -26,7 +26,7 @@ void AirdataFdiClDetector::reset() {
 void AirdataFdiClDetector::update(double t, double b_cl, double j_cl, double j_sl, double tau_hp_s, bool frozen) {
   if (!std::isfinite(b_cl) || !std::isfinite(j_cl) || frozen) {
     detection_.update(t, false);
-    detected_ = false;
+    detected_ = i_sl_ = false;  // I_SL qualifies a detection: none, none slow
     return;
   }
   slope_ = derivative_.update(t, b_cl);

@@ -219,5 +219,17 @@ TEST(AirdataFdiClDetector, AFrozenBclDetectsNothing) {
   EXPECT_TRUE(std::isnan(det.t_first_detection()));
 }
 
+// I_SL = detected and slow: when b_CL freezes under a slow detection, the detection ends and I_SL
+// with it (it used to keep its last value, true, beside detected = false).
+TEST(AirdataFdiClDetector, AFreezeEndsASlowDetectionAndItsIsl) {
+  const double j_cl = 0.05, j_sl = 0.005, tau = 3.18;
+  AirdataFdiClDetector det = run_build_up(0.002, 0.1, j_cl, j_sl, tau);
+  ASSERT_TRUE(det.detected());
+  ASSERT_TRUE(det.i_sl());
+  det.update(60.1, 0.1, j_cl, j_sl, tau, true);
+  EXPECT_FALSE(det.detected());
+  EXPECT_FALSE(det.i_sl());
+}
+
 }  // namespace airdata_fdi_indicators_test
 }  // namespace fdi

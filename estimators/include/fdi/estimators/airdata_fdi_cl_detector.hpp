@@ -17,7 +17,8 @@ class AirdataFdiClDetector {
   void reset();
   // One step: b_cl the estimate, j_cl and j_sl the thresholds, tau_hp_s the high-passes' time
   // constant; `frozen` while b_CL is not estimated. A frozen or missing b_CL carries no
-  // information: no detection, and the slope and I_SL keep their last values.
+  // information: no detection, hence no I_SL (a property of a detection); the slope keeps its
+  // last value (b_CL's pseudo-derivative resumes from it).
   void update(double t, double b_cl, double j_cl, double j_sl, double tau_hp_s, bool frozen);
 
   bool detected() const { return detected_; }
