@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/small_campaign_db.hpp"
+#include "cli/campaign_db.hpp"
 #include "fdi/store/results_store.hpp"
 #include "fdi/store/score_json.hpp"
 #include "numeric_csv.hpp"

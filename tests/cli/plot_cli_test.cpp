@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/small_campaign_db.hpp"
+#include "cli/campaign_db.hpp"
 #include "fdi/store/tuning_runs.hpp"
 
 namespace plot_cli_test {
@@ -158,29 +158,10 @@ TEST_F(PlotCli, WithoutPythonOrMatplotlibTheCommandSaysWhatToInstall) {
 // alcalay-estimation.yaml: 2 flight points x Ps and Pt biases and fault-free x the Alcalay et al.
 // estimators; 1.5 s): the figure of Figs. 6-7 is drawn from the very table `fdibench report
 // --estimation-errors` prints, and bad inputs are refused with their message, drawing nothing.
-class EstimationPlotCli : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("fdibench-estimation-plot-" + std::to_string(::getpid())));
-    fs::remove_all(*dir_);
-    fs::create_directories(*dir_);
-    db_ = new std::string((*dir_ / "alcalay.db").string());
-    const CliResult r = fdi::test::run_fdibench(
-        {"run", fdi::test::data_path("campaigns/alcalay-estimation.yaml"), "--db", *db_, "--quiet", "--force"},
-        *dir_ / "run-stderr.txt");
-    if (r.exit_code != 0) ADD_FAILURE() << "fdibench run alcalay-estimation.yaml failed: " << r.err;
-  }
-  static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
-    delete dir_;
-    delete db_;
-  }
-  CliResult run(const std::vector<std::string>& args) { return fdi::test::run_fdibench(args, *dir_ / "stderr.txt"); }
-  static fs::path* dir_;
-  static std::string* db_;
+class EstimationPlotCli : public fdi::test::CampaignDbSuite<EstimationPlotCli> {
+ public:
+  static constexpr const char* kCampaign = "alcalay-estimation";
 };
-fs::path* EstimationPlotCli::dir_ = nullptr;
-std::string* EstimationPlotCli::db_ = nullptr;
 
 TEST_F(EstimationPlotCli, FiguresSixAndSevenAreDrawnFromTheReportsTable) {
   const fs::path png = *dir_ / "errors.png", json = *dir_ / "errors.json", report = *dir_ / "report.json";

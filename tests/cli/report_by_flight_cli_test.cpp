@@ -4,44 +4,22 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 
-#include "cli/cli_runner.hpp"
+#include "cli/campaign_db.hpp"
 #include "test_support.hpp"
 
 namespace report_by_flight_cli_test {
 
-namespace fs = std::filesystem;
 using fdi::test::CliResult;
 
-class ReportByFlight : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / ("fdibench-report-by-flight-" + std::to_string(::getpid())));
-    fs::remove_all(*dir_);
-    fs::create_directories(*dir_);
-    db_ = new std::string((*dir_ / "two-flights.db").string());
-    const CliResult r = fdi::test::run_fdibench(
-        {"run", fdi::test::data_path("campaigns/two-flights.yaml"), "--db", *db_, "--quiet", "--force"},
-        *dir_ / "run-stderr.txt");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
-  static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
-    delete dir_;
-    delete db_;
-  }
-  CliResult run(const std::vector<std::string>& args) { return fdi::test::run_fdibench(args, *dir_ / "stderr.txt"); }
-
-  static fs::path* dir_;
-  static std::string* db_;
+class ReportByFlight : public fdi::test::CampaignDbSuite<ReportByFlight> {
+ public:
+  static constexpr const char* kCampaign = "two-flights";
 };
-fs::path* ReportByFlight::dir_ = nullptr;
-std::string* ReportByFlight::db_ = nullptr;
 
 TEST_F(ReportByFlight, EachFlightsRowsAddUpToTheRowOverBothFlights) {
   const CliResult whole = run({"report", *db_, "--format", "json"});

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/small_campaign_db.hpp"
+#include "cli/campaign_db.hpp"
 #include "fdi/store/results_store.hpp"
 #include "fdi/store/score_json.hpp"
 #include "fdi/store/tuning_runs.hpp"
