@@ -27,10 +27,8 @@ std::string escape_latex(std::string_view s) {
 
 std::string latex_table(std::span<const TableRow> rows) {
   const auto columns = table::text_columns(rows);
-  // The text columns (Flight when the rows are split by flight, and #) left-aligned, numbers right.
-  const std::size_t text = has_flight_rows(rows) ? 2 : 1;
   std::string out = "% fdibench report (needs \\usepackage{booktabs})\n\\begin{tabular}{";
-  out += std::string(text, 'l') + std::string(columns.size() - text, 'r');
+  for (const auto& c : columns) out += c.text ? 'l' : 'r';
   out += "}\n\\toprule\n";
   for (std::size_t i = 0; i < columns.size(); ++i) {
     out += (i == 0 ? "" : " & ") + escape_latex(columns[i].header);

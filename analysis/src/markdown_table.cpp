@@ -21,7 +21,6 @@ std::string escape_markdown_cell(std::string_view s) {
 
 std::string markdown_table(std::span<const TableRow> rows) {
   const auto columns = table::text_columns(rows);
-  const std::size_t text = has_flight_rows(rows) ? 2 : 1;  // left-aligned: Flight and #
   std::string out;
   bool first = true;
   for (const auto& group : table::rows_by_estimator(rows)) {
@@ -30,7 +29,7 @@ std::string markdown_table(std::span<const TableRow> rows) {
     out += fmt::format("### {}\n\n|", escape_markdown_cell(group.front()->estimator));
     for (const auto& c : columns) out += fmt::format(" {} |", c.header);
     out += "\n|";
-    for (std::size_t i = 0; i < columns.size(); ++i) out += i < text ? "---|" : "---:|";
+    for (const auto& c : columns) out += c.text ? "---|" : "---:|";
     out += '\n';
     for (const TableRow* r : group) {
       out += '|';

@@ -17,7 +17,7 @@ std::string pct(double x, std::string_view missing) { return format_fixed(x, kPe
 std::string dtp(double x, std::string_view missing) { return format_significant(x, kDtpDigits, missing); }
 
 const std::array<TextColumn, 15> kColumns{{
-    {"#", [](const TableRow& r, std::string_view) { return r.fault_case; }},
+    {"#", [](const TableRow& r, std::string_view) { return r.fault_case; }, true},
     {"Detection (%)", [](const TableRow& r, std::string_view m) { return pct(r.detection_pct, m); }},
     {"DTP mean", [](const TableRow& r, std::string_view m) { return dtp(r.dtp.mean, m); }},
     {"DTP max", [](const TableRow& r, std::string_view m) { return dtp(r.dtp.max, m); }},
@@ -43,7 +43,7 @@ const std::array<TextColumn, 15> kColumns{{
 
 std::vector<TextColumn> text_columns(std::span<const TableRow> rows) {
   std::vector<TextColumn> columns;
-  if (has_flight_rows(rows)) columns.push_back({"Flight", [](const TableRow& r, std::string_view) { return r.flight; }});
+  if (has_flight_rows(rows)) columns.push_back({"Flight", [](const TableRow& r, std::string_view) { return r.flight; }, true});
   columns.insert(columns.end(), kColumns.begin(), kColumns.end());
   return columns;
 }

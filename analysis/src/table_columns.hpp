@@ -14,6 +14,7 @@ namespace fdi::table {
 struct TextColumn {
   std::string_view header;
   std::string (*cell)(const TableRow& row, std::string_view missing);
+  bool text = false;  // a name, left-aligned (Flight, #); numbers are right-aligned
 };
 
 std::vector<TextColumn> text_columns(std::span<const TableRow> rows);
