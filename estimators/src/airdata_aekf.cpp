@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fdi/estimators/frame_values.hpp"
 #include "fdi/estimators/measurement_noise.hpp"
 #include "fdi/models/air_data.hpp"
 #include "fdi/models/atmosphere.hpp"
@@ -26,27 +27,6 @@ constexpr std::array<Channel, 7> kEstimateChannels = {Channel::alpha, Channel::c
 
 // Fallback prior when the first frame has no usable value for a state: wide enough for any flight.
 constexpr double kFallbackSigmaWind = 20.0, kFallbackSigmaDisa = 30.0, kFallbackSigmaZc = 1000.0;
-
-bool usable(const MeasurementFrame& f, int signal) {
-  return (f.flags[signal] & kValid) && std::isfinite(f.value[signal]);
-}
-bool usable(const MeasurementFrame& f, Channel c) { return usable(f, signal_index(c)); }
-
-// Median of n <= 3 values (the mean of two).
-double median(const double* v, int n) {
-  if (n == 1) return v[0];
-  if (n == 2) return 0.5 * (v[0] + v[1]);
-  return std::max(std::min(v[0], v[1]), std::min(std::max(v[0], v[1]), v[2]));
-}
-
-// Median of the usable values of a triplex channel (NaN when none).
-double channel_median(const MeasurementFrame& f, Channel c) {
-  double v[kAdiruCount];
-  int n = 0;
-  for (int i = 0; i < kAdiruCount; ++i)
-    if (usable(f, signal_index(c, i))) v[n++] = f.value[signal_index(c, i)];
-  return n > 0 ? median(v, n) : kNaN;
-}
 
 const AirdataAekfParams& checked(const AirdataAekfParams& p) {
   std::string why;
@@ -222,7 +202,7 @@ void AirdataAekf::fill_fdi_inputs(const MeasurementFrame& frame) {
     if (usable(frame, s) && !decision_.excluded[kAlphaQ][i]) v[n++] = frame.value[s];
   }
   if (n > 0) {
-    const double alpha_cg = median(v, n) - (h_alpha_mean_.value - point_.alpha);
+    const double alpha_cg = median_of_three(v, n) - (h_alpha_mean_.value - point_.alpha);
     const double q_hat = z.omega_body.y() * lift_.chord_m() / (2.0 * point_.tas_mps);
     in.cl_at_measured_alpha = lift_.lift(alpha_cg, point_.mach, q_hat).cl;
   } else {
@@ -302,12 +282,12 @@ void AirdataAekf::update_beta(const MeasurementFrame& frame) {
   Vec3 arm = beta_arms_[idx[0]];
   if (n == 2) arm = 0.5 * (beta_arms_[idx[0]] + beta_arms_[idx[1]]);
   if (n == 3) {
-    const double m = median(v, 3);
+    const double m = median_of_three(v, 3);
     for (int k = 0; k < 3; ++k)
       if (v[k] == m) arm = beta_arms_[idx[k]];
   }
   const AirdataObservation h = beta_vane_observation(point_, inputs_.z().omega_body, arm);
-  update(h, median(v, n), measurement_variance(budget_[Channel::beta], h.value));
+  update(h, median_of_three(v, n), measurement_variance(budget_[Channel::beta], h.value));
 }
 
 void AirdataAekf::update_engine(const MeasurementFrame& frame) {

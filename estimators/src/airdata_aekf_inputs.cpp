@@ -2,15 +2,10 @@
 
 #include <cmath>
 
+#include "fdi/estimators/frame_values.hpp"
 #include "fdi/models/sensors/iru_misalignment.hpp"
 
 namespace fdi {
-namespace {
-
-bool usable(const MeasurementFrame& f, Channel c) { return f.valid(c) && std::isfinite(f(c)); }
-
-}  // namespace
-
 AirdataInputConditioner::AirdataInputConditioner(const SensorErrorBudget& budget, const AirdataAekfParams& params)
     : g_(params.gravity_mps2),
       iru_(budget.iru_arm_body_m, params.lever_arm_correction, params.rate_derivative_samples) {}

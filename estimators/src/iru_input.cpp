@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "fdi/estimators/frame_values.hpp"
+
 namespace fdi {
 namespace {
 
 constexpr std::array<Channel, 3> kForce = {Channel::fx, Channel::fy, Channel::fz};
 constexpr std::array<Channel, 3> kRate = {Channel::p, Channel::q, Channel::r};
-
-bool usable(const MeasurementFrame& f, Channel c) { return f.valid(c) && std::isfinite(f(c)); }
 
 }  // namespace
 

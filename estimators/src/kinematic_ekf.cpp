@@ -5,12 +5,7 @@
 namespace fdi {
 
 KinematicTransition kinematic_transition(const KinematicMatrix& F, double dt) {
-  // psi = sum_n (F dt)^n / (n + 1)! by Horner, then exp(F dt) = I + (F dt) psi, the same series.
-  const KinematicMatrix A = F * dt;
-  const KinematicMatrix I = KinematicMatrix::Identity();
-  KinematicMatrix psi = I;
-  for (int n = kTransitionOrder; n >= 1; --n) psi = I + A * psi / static_cast<double>(n + 1);
-  return {I + A * psi, psi * dt};
+  return ekf_transition<kKinematicStates>(F, dt, kTransitionOrder);
 }
 
 void KinematicEkf::reset(const KinematicState& x0, const KinematicMatrix& P0) {
@@ -42,15 +37,7 @@ void KinematicEkf::predict(const KinematicInput& u, double dt, double g, Kinemat
 }
 
 void KinematicEkf::update(const KinematicRow& H, double innovation, double r) {
-  const KinematicState PHt = P_ * H.transpose();
-  const double s = H.dot(PHt) + r;  // eq. (19) for this measurement
-  const KinematicState K = PHt / s;  // eq. (16)
-  x_ += K * innovation;             // eq. (17)
-  // eq. (18): (I - K H) P (I - K H)^T + K r K^T, as A = P - K (H P), then A - (A H^T) K^T.
-  const KinematicMatrix A = P_ - K * PHt.transpose();
-  const KinematicState AHt = A * H.transpose();
-  P_ = A - AHt * K.transpose() + r * K * K.transpose();
-  P_ = 0.5 * (P_ + P_.transpose());
+  ekf_scalar_update(x_, P_, H, innovation, r);
 }
 
 void KinematicEkf::limit_airspeed(double v_min) { x_[kin::kV] = std::max(x_[kin::kV], v_min); }

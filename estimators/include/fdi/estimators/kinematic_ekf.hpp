@@ -2,6 +2,7 @@
 // The EKF of Van Eykeren & Chu section 3.1 on the kinematic relations: prediction eqs. (10)-(15) and the
 // scalar measurement update eqs. (16)-(18) in Joseph form. Fixed-size, allocation-free. It knows
 // nothing of sensors: the caller gives it inputs, noise and measurements.
+#include "fdi/estimators/ekf_math.hpp"
 #include "fdi/estimators/kinematic_filter_params.hpp"
 #include "fdi/estimators/kinematic_model.hpp"
 
@@ -25,10 +26,7 @@ struct KinematicNoise {
 // truncation errors are below a^4 / 5! / (1 - a / 6) (scaled; times dt for the integral): < 1e-12
 // at 100 Hz in a pull-up (a ~ 3e-3; tested).
 inline constexpr int kTransitionOrder = 3;
-struct KinematicTransition {
-  KinematicMatrix phi;
-  KinematicMatrix phi_integral;
-};
+using KinematicTransition = EkfTransition<kKinematicStates>;
 KinematicTransition kinematic_transition(const KinematicMatrix& F, double dt);
 
 class KinematicEkf {

@@ -12,40 +12,12 @@
 #include "fdi/estimators/iru_input.hpp"
 #include "fdi/estimators/kinematic_ekf.hpp"
 #include "fdi/estimators/kinematic_filter_params.hpp"
-#include "fdi/estimators/kinematic_measurement.hpp"
 #include "fdi/estimators/kinematic_noise.hpp"
+#include "fdi/estimators/kinematic_slots.hpp"
 #include "fdi/estimators/sensor_monitor.hpp"
 #include "fdi/models/sensors/sensor_error_budget.hpp"
 
 namespace fdi {
-
-// Measurement slots, in this order: vtas_1..3, alpha_1..3, beta_1..3, phi, theta.
-inline constexpr int kKinematicSlots = 11;
-inline constexpr int kKinematicStates = 5;
-
-struct KinematicSlot {
-  Channel channel = Channel::alpha;
-  int sensor = 0;  // 0-based
-  MeasurementModel model;
-  int state() const { return model.state; }
-};
-
-// A slot's sample at the current step, against the prior x(k|k-1), P(k|k-1).
-struct SlotInnovation {
-  bool present = false;      // fresh, valid and finite at this step
-  double z = kNaN;           // measured value
-  double z_hat = kNaN;       // h(x(k|k-1))
-  double innovation = kNaN;  // z - z_hat
-  double hph = kNaN;         // [H P(k|k-1) H^T], eq. (19) without R
-  double r = kNaN;           // R of this sample from the budget (measurement_noise.hpp)
-  KinematicRow H = KinematicRow::Zero();  // dh/dx at x(k|k-1)
-};
-
-// The slots of each state (first, count), for fusing a channel.
-struct SlotRange {
-  int first = 0;
-  int count = 0;
-};
 
 class KinematicFilter {
  public:
@@ -68,9 +40,9 @@ class KinematicFilter {
   double current_innovation(int slot) const;
   // update() with a present slot's sample, variance r.
   bool update_slot(int slot, double r);
-  const KinematicSlot& slot(int i) const { return slots_[i]; }
-  const SlotInnovation& innovation(int i) const { return innovations_[i]; }
-  static SlotRange slots_of_state(int state);
+  const KinematicSlot& slot(int i) const { return slots_.slot(i); }
+  const SlotInnovation& innovation(int i) const { return slots_.innovation(i); }
+  static SlotRange slots_of_state(int state) { return KinematicSlots::slots_of_state(state); }
 
   const KinematicEkf& ekf() const { return ekf_; }
   const KinematicInput& input() const { return u_; }
@@ -86,21 +58,13 @@ class KinematicFilter {
   // marks a state that no sensor feeds any more.
   void write_estimates(EstimatorOutput& out, const std::array<bool, kKinematicStates>& virtual_sensor) const;
   // signal, innovation and innovation_variance (eq. 19) of a slot's SensorStatus.
-  void write_status(int slot, SensorStatus& status) const;
+  void write_status(int slot, SensorStatus& status) const { slots_.write_status(slot, status); }
   // An output at the last reset: every slot's status with its threshold, the initial estimates.
   void start_output(EstimatorOutput& out, double threshold) const;
-  // The states whose every sensor is excluded (flagged, when flagged sensors are excluded).
-  static std::array<bool, kKinematicStates> virtual_states(
-      const std::array<SensorMonitor, kKinematicSlots>& monitors, bool exclude_flagged);
 
  private:
-  void update_altitude(const MeasurementFrame& frame);
-  double slot_variance(int slot, const MeasurementFrame& frame);
-
   KinematicFilterParams params_{};
-  SensorErrorBudget budget_{};
-  std::array<KinematicSlot, kKinematicSlots> slots_{};
-  std::array<SlotInnovation, kKinematicSlots> innovations_{};
+  KinematicSlots slots_;
   IruInputConditioner iru_;
   KinematicNoiseModel noise_model_;
   KinematicNoise noise_{};
@@ -108,11 +72,9 @@ class KinematicFilter {
   KinematicInput u_ = KinematicInput::Zero();
   KinematicState x_prior_ = KinematicState::Zero();  // x(k|k-1) of this step
   double t_ = 0.0;
-  double vtas_r_t_ = kNaN;               // when vtas_r_ was evaluated
   double altitude_m_ = 0.0;              // GPS altitude, else pressure altitude (turbulence scales)
   double turbulence_altitude_m_ = kNaN;  // where turbulence_ was evaluated
   DrydenScales turbulence_{};
-  double vtas_r_ = kNaN;                 // R of V_TAS at the operating point (re-evaluated at 1 Hz)
   long skipped_ = 0;
 };
 

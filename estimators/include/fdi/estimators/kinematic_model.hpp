@@ -7,7 +7,8 @@
 
 namespace fdi {
 
-using KinematicState = Eigen::Matrix<double, 5, 1>;  // V, alpha, beta, phi, theta
+inline constexpr int kKinematicStates = 5;  // V, alpha, beta, phi, theta
+using KinematicState = Eigen::Matrix<double, kKinematicStates, 1>;
 using KinematicInput = Eigen::Matrix<double, 6, 1>;  // Ax, Ay, Az, p, q, r
 using KinematicMatrix = Eigen::Matrix<double, 5, 5>;       // F, Phi, P
 using KinematicInputMatrix = Eigen::Matrix<double, 5, 6>;  // G
