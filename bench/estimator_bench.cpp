@@ -1,5 +1,5 @@
 // Cost of one Estimator::step for the kinematic filters of Van Eykeren & Chu (kinematic_aekf in both fusion
-// modes, ekf_chi2), one thread, on a recorded frame stream: the cruise flight
+// modes, ekf_chi2, and the wind-aware wind_kinematic_aekf), one thread, on a recorded frame stream: the cruise flight
 // (scenarios/flights/cruise.yaml, 60 s at 100 Hz) through the default sensor suite, recorded once
 // outside the timed loop (recorded_frames.hpp, shared with the voter's benchmark). Two streams:
 //   recorded:  the suite's own rates (IRU 50 Hz, AoA and sideslip 16 Hz, V_TAS 8 Hz): the mean
@@ -17,6 +17,7 @@
 #include "fdi/estimators/airdata_aekf.hpp"
 #include "fdi/estimators/ekf_chi2.hpp"
 #include "fdi/estimators/kinematic_aekf.hpp"
+#include "fdi/estimators/wind_kinematic_aekf.hpp"
 #include "recorded_frames.hpp"
 
 namespace {
@@ -86,6 +87,29 @@ void BM_airdata_aekf(benchmark::State& state, bool all_fresh) {
   run(state, est, all_fresh ? airdata_all_fresh() : stream(false));
 }
 
+// The wind-aware kinematic AEKF (10 states; the 11 slots, the heading, the GPS velocity and the lift
+// reference), with and without the lift reference (budget: <= 3 us); all_fresh as kinematic_aekf's,
+// plus the GPS velocity and heading fresh at every frame.
+const std::vector<fdi::MeasurementFrame>& wind_all_fresh() {
+  static const std::vector<fdi::MeasurementFrame> frames = [] {
+    std::vector<fdi::MeasurementFrame> f = all_fresh();
+    for (fdi::MeasurementFrame& fr : f)
+      for (fdi::Channel c : {fdi::Channel::psi, fdi::Channel::gps_vn, fdi::Channel::gps_ve, fdi::Channel::gps_vd,
+                             fdi::Channel::fz})
+        fr.flags[fdi::signal_index(c)] |= fdi::kFresh;
+    return f;
+  }();
+  return frames;
+}
+
+void BM_wind_kinematic_aekf(benchmark::State& state, bool lift, bool all_fresh) {
+  static const fdi::AircraftParams aircraft = fdi::load_flight_file(FDI_CRUISE_FLIGHT).aircraft;
+  fdi::WindKinematicAekfParams p;
+  p.lift.enabled = lift;
+  fdi::WindKinematicAekf est(p, budget(), aircraft);
+  run(state, est, all_fresh ? wind_all_fresh() : stream(false));
+}
+
 benchmark::internal::Benchmark* configure(benchmark::internal::Benchmark* b) {
   return b->MeasureProcessCPUTime()->Unit(benchmark::kNanosecond)->ComputeStatistics(
       "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
@@ -101,6 +125,10 @@ const bool registered = [] {
                                            [=](benchmark::State& st) { BM_kinematic_aekf(st, FusionMode::separate_measurements, fresh); }));
     configure(benchmark::RegisterBenchmark(("estimator/ekf_chi2/" + s).c_str(),
                                            [=](benchmark::State& st) { BM_ekf_chi2(st, fresh); }));
+    configure(benchmark::RegisterBenchmark(("estimator/wind_kinematic_aekf/lift/" + s).c_str(),
+                                           [=](benchmark::State& st) { BM_wind_kinematic_aekf(st, true, fresh); }));
+    configure(benchmark::RegisterBenchmark(("estimator/wind_kinematic_aekf/wind_only/" + s).c_str(),
+                                           [=](benchmark::State& st) { BM_wind_kinematic_aekf(st, false, fresh); }));
   }
   configure(benchmark::RegisterBenchmark("estimator/airdata_aekf/recorded",
                                          [](benchmark::State& st) { BM_airdata_aekf(st, false); }));

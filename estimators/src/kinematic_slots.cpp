@@ -102,6 +102,29 @@ void KinematicSlots::write_status(int slot, SensorStatus& s) const {
   s.innovation_variance = in.present ? in.hph + in.r : kNaN;  // eq. (19)
 }
 
+void KinematicSlots::start_output(EstimatorOutput& out, double t, double threshold) const {
+  out = EstimatorOutput{};
+  out.t = t;
+  out.sensor_count = kKinematicSlots;
+  for (int i = 0; i < kKinematicSlots; ++i) {
+    write_status(i, out.sensors[i]);
+    out.sensors[i].threshold = threshold;
+  }
+}
+
+void write_kinematic_estimates(EstimatorOutput& out, const KinematicState& x, const KinematicMatrix& P,
+                               const std::array<bool, kKinematicStates>& virtual_sensor, long skipped) {
+  out.estimate_count = kKinematicStates;
+  for (int s = 0; s < kKinematicStates; ++s) {
+    ChannelEstimate& e = out.estimates[s];
+    e.channel = kKinematicStateChannel[s];
+    e.value = x[s];
+    e.variance = P(s, s);
+    e.virtual_sensor = virtual_sensor[s];
+  }
+  out.skipped_measurements = skipped;
+}
+
 std::array<bool, kKinematicStates> virtual_states(const std::array<SensorMonitor, kKinematicSlots>& monitors,
                                                   bool exclude_flagged) {
   std::array<bool, kKinematicStates> out{};

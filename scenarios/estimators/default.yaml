@@ -79,3 +79,51 @@ estimators:
     fdi:
       enabled: true                      # false: indicators only, no probe is ever excluded
       isolate_by_own_signal: true        # false: an isolation excludes every probe of the quantity
+
+  # Beyond both papers (docs/wind-kinematic-aekf.md): Van Eykeren & Chu's FDI logic on a filter that
+  # also knows the wind (NED states aided by the GPS ground velocity, a random walk whose density is
+  # the design turbulence's gust rate) and an alpha reference a gust cannot fool (the lift equation
+  # of Alcalay et al. eq. (5) from the measured normal load factor, with a slowly varying bias).
+  - type: wind_kinematic_aekf
+    name: wind
+    window: 100
+    threshold: 10
+    confirm_samples: 1
+    readmit: false
+    fusion: fused_measurement
+    exclude_flagged: true
+    s_floor: 1
+    windowed_covariance: true    # S = window mean of (nu^2 - H P H^T) / R, each sample its own P
+    model_failure_check: true    # every admitted sensor of a channel above T: the model failed
+    filter:
+      gravity_mps2: 9.80665
+      integrator: rk2
+      lever_arm_correction: true
+      rate_derivative_samples: 8
+      lag_compensation: true
+      vane_rate_correction: true
+      initial_sigma_vtas_mps: 2
+      initial_sigma_alpha_deg: 1
+      initial_sigma_beta_deg: 1
+      initial_sigma_phi_deg: 0.5
+      initial_sigma_theta_deg: 0.5
+      min_airspeed_mps: 10
+      model_error:
+        enabled: true
+        lag_fraction: 0.5
+        gravity_error_mps2: 0.05
+        earth_rotation: true
+        earth_radius_m: 6.371e6
+        turbulence: moderate     # design gusts of the wind states (MIL-F-8785C)
+    wind:
+      vertical_gradient_per_s: 0.02     # mean-wind shear bound, (m/s)/m
+      horizontal_gradient_per_s: 1.0e-4
+      initial_sigma_wind_mps: 3
+      initial_sigma_psi_deg: 0.5
+    lift_reference:
+      enabled: true
+      bias_sigma: 0.1          # b_L RMS, in C_L
+      bias_tau_s: 300          # ... first-order Markov
+      manoeuvre_time_s: 1      # b_L may change by the elevator's lift of the pitch acceleration in this time
+      lag_chords: 2            # the lift lags a gust by about two chords of travel (plus the vanes' lead)
+      min_dynamic_pressure_Pa: 1000

@@ -22,6 +22,7 @@
 #include "fdi/estimators/ekf_chi2.hpp"
 #include "fdi/estimators/kinematic_aekf.hpp"
 #include "fdi/estimators/triplex_voter.hpp"
+#include "fdi/estimators/wind_kinematic_aekf.hpp"
 #include "fdi/models/sensors/error_budget.hpp"
 #include "fdi/parsing/config_error.hpp"
 #include "test_support.hpp"
@@ -56,7 +57,7 @@ const std::vector<BadEstimatorFile>& bad_files() {
        ":3:12: estimators[0].type: unknown estimator type 'triplex_votr'; did you mean 'triplex_voter'?"},
       {"unknown_type_far.yaml",
        ":3:11: estimators[0].type: unknown estimator type 'kalman'; known types: kinematic_aekf, "
-       "ekf_chi2, triplex_voter, airdata_aekf"},
+       "ekf_chi2, triplex_voter, airdata_aekf, wind_kinematic_aekf"},
       {"missing_type.yaml", ":2:5: estimators[0]: missing key 'type' (expected a string)"},
       // Keys: did you mean, or the type's own keys.
       {"voter_key_typo.yaml",
@@ -176,7 +177,7 @@ TEST(EstimatorFiles, AMissingFileIsAConfigError) {
 // default-constructed one, field by field.
 TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
   const auto specs = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
-  ASSERT_EQ(specs.size(), 4u);
+  ASSERT_EQ(specs.size(), 5u);
   EXPECT_EQ(specs[0].type, "kinematic_aekf");
   EXPECT_EQ(specs[0].name, "aekf");
   EXPECT_EQ(specs[1].type, "ekf_chi2");
@@ -185,7 +186,23 @@ TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
   EXPECT_EQ(specs[2].name, "voter");
   EXPECT_EQ(specs[3].type, "airdata_aekf");
   EXPECT_EQ(specs[3].name, "airdata");
+  EXPECT_EQ(specs[4].type, "wind_kinematic_aekf");
+  EXPECT_EQ(specs[4].name, "wind");
 
+  auto expect_kinematic_aekf = [](const KinematicAekfParams& a, const KinematicAekfParams& d, auto expect_filter) {
+    EXPECT_EQ(a.window_samples, d.window_samples);
+    EXPECT_EQ(a.monitor.threshold, d.monitor.threshold);
+    EXPECT_EQ(a.monitor.confirm_samples, d.monitor.confirm_samples);
+    EXPECT_EQ(a.monitor.readmit, d.monitor.readmit);
+    EXPECT_EQ(a.monitor.recovery_threshold, d.monitor.recovery_threshold);
+    EXPECT_EQ(a.monitor.recovery_hold_samples, d.monitor.recovery_hold_samples);
+    EXPECT_EQ(a.fusion, d.fusion);
+    EXPECT_EQ(a.exclude_flagged, d.exclude_flagged);
+    EXPECT_EQ(a.s_floor, d.s_floor);
+    EXPECT_EQ(a.windowed_covariance, d.windowed_covariance);
+    EXPECT_EQ(a.model_failure_check, d.model_failure_check);
+    expect_filter(a.filter, d.filter);
+  };
   auto expect_filter = [](const KinematicFilterParams& a, const KinematicFilterParams& d) {
     EXPECT_EQ(a.gravity_mps2, d.gravity_mps2);
     EXPECT_EQ(a.integrator, d.integrator);
@@ -206,19 +223,22 @@ TEST(EstimatorFiles, DefaultFileHoldsTheDefaultsOfEveryParamsStruct) {
     EXPECT_EQ(a.model_error.earth_radius_m, d.model_error.earth_radius_m);
     EXPECT_EQ(a.model_error.turbulence, d.model_error.turbulence);
   };
+  expect_kinematic_aekf(std::any_cast<const KinematicAekfParams&>(specs[0].params), KinematicAekfParams{},
+                        expect_filter);
   {
-    const auto& a = std::any_cast<const KinematicAekfParams&>(specs[0].params);
-    const KinematicAekfParams d;
-    EXPECT_EQ(a.window_samples, d.window_samples);
-    EXPECT_EQ(a.monitor.threshold, d.monitor.threshold);
-    EXPECT_EQ(a.monitor.confirm_samples, d.monitor.confirm_samples);
-    EXPECT_EQ(a.monitor.readmit, d.monitor.readmit);
-    EXPECT_EQ(a.monitor.recovery_threshold, d.monitor.recovery_threshold);
-    EXPECT_EQ(a.monitor.recovery_hold_samples, d.monitor.recovery_hold_samples);
-    EXPECT_EQ(a.fusion, d.fusion);
-    EXPECT_EQ(a.exclude_flagged, d.exclude_flagged);
-    EXPECT_EQ(a.s_floor, d.s_floor);
-    expect_filter(a.filter, d.filter);
+    const auto& a = std::any_cast<const WindKinematicAekfParams&>(specs[4].params);
+    const WindKinematicAekfParams d;
+    expect_kinematic_aekf(a.fdi, d.fdi, expect_filter);
+    EXPECT_EQ(a.wind.vertical_gradient_per_s, d.wind.vertical_gradient_per_s);
+    EXPECT_EQ(a.wind.horizontal_gradient_per_s, d.wind.horizontal_gradient_per_s);
+    EXPECT_EQ(a.wind.initial_sigma_wind_mps, d.wind.initial_sigma_wind_mps);
+    EXPECT_EQ(a.wind.initial_sigma_psi_deg, d.wind.initial_sigma_psi_deg);
+    EXPECT_EQ(a.lift.enabled, d.lift.enabled);
+    EXPECT_EQ(a.lift.bias_sigma, d.lift.bias_sigma);
+    EXPECT_EQ(a.lift.bias_tau_s, d.lift.bias_tau_s);
+    EXPECT_EQ(a.lift.manoeuvre_time_s, d.lift.manoeuvre_time_s);
+    EXPECT_EQ(a.lift.lag_chords, d.lift.lag_chords);
+    EXPECT_EQ(a.lift.min_dynamic_pressure_Pa, d.lift.min_dynamic_pressure_Pa);
   }
   {
     const auto& a = std::any_cast<const EkfChi2Params&>(specs[1].params);

@@ -88,9 +88,9 @@ TEST_F(EstimateCli, DoubleRunawayMakesTheVoterFlagTheHealthySensor) {
   EXPECT_NE(r.err.find("voter: flagged alpha_3 at 31."), std::string::npos) << r.err;
   const CsvText c = read_csv(csv);
 
-  // t, then 4 estimators x 3 channels x (hat, 3 scores, 3 flags), in the file's order (the
-  // air-data AEKF last: the voter's columns are the third block).
-  ASSERT_EQ(c.header.size(), 1u + 4u * 3u * 7u);
+  // t, then 5 estimators x 3 channels x (hat, 3 scores, 3 flags), in the file's order (the voter's
+  // columns are the third block).
+  ASSERT_EQ(c.header.size(), 1u + 5u * 3u * 7u);
   EXPECT_EQ(c.header[0], "t");
   EXPECT_EQ(c.header[1], "aekf.V_tas_hat");
   EXPECT_EQ(c.header[22], "ekf.V_tas_hat");

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fdi/config/estimator_file.hpp"
+#include "fdi/estimators/kinematic_aekf_params.hpp"
 #include "fdi/estimators/kinematic_filter_params.hpp"
 #include "fdi/parsing/yaml_decoder.hpp"
 
@@ -15,6 +16,11 @@ EstimatorType triplex_voter_block();
 EstimatorType kinematic_aekf_block();
 EstimatorType ekf_chi2_block();
 EstimatorType airdata_aekf_block();
+EstimatorType wind_kinematic_aekf_block();
+
+// kinematic_aekf's keys (window, threshold, confirm_samples, readmit, recovery_*, fusion,
+// exclude_flagged, s_floor, filter), each defaulting to `p`'s value; wind_kinematic_aekf has them too.
+void decode_kinematic_aekf(MapDecoder& d, KinematicAekfParams& p);
 
 // `filter: {gravity_mps2, integrator, lever_arm_correction, rate_derivative_samples,
 // lag_compensation, vane_rate_correction, initial_sigma_*, min_airspeed_mps, model_error: {...}}`,

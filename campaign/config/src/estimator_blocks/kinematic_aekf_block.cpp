@@ -13,6 +13,18 @@ namespace {
 
 std::any decode(MapDecoder& d) {
   KinematicAekfParams p;
+  decode_kinematic_aekf(d, p);
+  require_valid(d, p);
+  return p;
+}
+
+std::unique_ptr<Estimator> build(const std::any& p, const EstimatorContext& context) {
+  return std::make_unique<KinematicAekf>(std::any_cast<const KinematicAekfParams&>(p), context.budget);
+}
+
+}  // namespace
+
+void decode_kinematic_aekf(MapDecoder& d, KinematicAekfParams& p) {
   p.window_samples = integer_or(d, "window", p.window_samples, 1, 1'000'000);
   MonitorParams& m = p.monitor;
   m.threshold = d.number_or("threshold", m.threshold, Range{1.0, 1e300, true, false});  // S ~ 1 when healthy
@@ -31,16 +43,10 @@ std::any decode(MapDecoder& d) {
   p.fusion = fusion == "separate_measurements" ? FusionMode::separate_measurements : FusionMode::fused_measurement;
   p.exclude_flagged = d.boolean_or("exclude_flagged", p.exclude_flagged);
   p.s_floor = d.number_or("s_floor", p.s_floor, Range::positive());
+  p.windowed_covariance = d.boolean_or("windowed_covariance", p.windowed_covariance);
+  p.model_failure_check = d.boolean_or("model_failure_check", p.model_failure_check);
   if (auto f = d.optional_map("filter")) decode_kinematic_filter(*f, p.filter);
-  require_valid(d, p);
-  return p;
 }
-
-std::unique_ptr<Estimator> build(const std::any& p, const EstimatorContext& context) {
-  return std::make_unique<KinematicAekf>(std::any_cast<const KinematicAekfParams&>(p), context.budget);
-}
-
-}  // namespace
 
 EstimatorType kinematic_aekf_block() {
   return {"kinematic_aekf", "adaptive EKF on the kinematic relations, S factors and 1/S fusion (Van Eykeren & Chu)",

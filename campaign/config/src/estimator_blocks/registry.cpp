@@ -10,6 +10,7 @@ const std::vector<EstimatorType>& estimator_types() {
       ekf_chi2_block(),
       triplex_voter_block(),
       airdata_aekf_block(),
+      wind_kinematic_aekf_block(),
   };
   return types;
 }

@@ -31,6 +31,9 @@ struct ChannelEstimate {
   double value = kNaN;
   double variance = kNaN;
   bool virtual_sensor = false;  // every sensor of the channel is excluded: kinematics alone
+  // Every admitted sensor of the channel disagrees with the estimator's model at once: the model
+  // is wrong (a manoeuvre it does not know), no sensor is flagged for it.
+  bool model_failure = false;
 };
 
 inline constexpr int kMaxMonitoredSensors = 12;

@@ -24,6 +24,14 @@ struct KinematicAekfParams {
   FusionMode fusion = FusionMode::fused_measurement;
   bool exclude_flagged = true;  // a flagged sensor leaves the fusion until re-admitted
   double s_floor = 1.0;         // S* = max(S, s_floor) in eq. (24) and in the R scaling
+  // Eq. (23) subtracts the CURRENT H P H^T from the window's mean nu^2 (false: the paper). While P
+  // shrinks from P0, or grows in a manoeuvre, the window's early nu^2 belong to another P: true
+  // takes S = mean over the window of (nu^2 - H P H^T) / R, each sample against its own prior.
+  bool windowed_covariance = false;
+  // Beyond the paper: when every admitted sensor of a channel (two at least) scores above T at
+  // once, the model is wrong, not all of them: no sensor is flagged, the channel reports a model
+  // failure (ChannelEstimate::model_failure) until every one of them is below T again.
+  bool model_failure_check = false;
 
   bool is_valid(std::string* why) const;
 };

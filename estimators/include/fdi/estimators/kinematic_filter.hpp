@@ -9,9 +9,9 @@
 #include <cstdint>
 
 #include "fdi/estimators/estimator.hpp"
-#include "fdi/estimators/iru_input.hpp"
 #include "fdi/estimators/kinematic_ekf.hpp"
 #include "fdi/estimators/kinematic_filter_params.hpp"
+#include "fdi/estimators/kinematic_front_end.hpp"
 #include "fdi/estimators/kinematic_noise.hpp"
 #include "fdi/estimators/kinematic_slots.hpp"
 #include "fdi/estimators/sensor_monitor.hpp"
@@ -40,42 +40,34 @@ class KinematicFilter {
   double current_innovation(int slot) const;
   // update() with a present slot's sample, variance r.
   bool update_slot(int slot, double r);
-  const KinematicSlot& slot(int i) const { return slots_.slot(i); }
-  const SlotInnovation& innovation(int i) const { return slots_.innovation(i); }
+  const KinematicSlot& slot(int i) const { return front_.slots().slot(i); }
+  const SlotInnovation& innovation(int i) const { return front_.slots().innovation(i); }
   static SlotRange slots_of_state(int state) { return KinematicSlots::slots_of_state(state); }
 
   const KinematicEkf& ekf() const { return ekf_; }
-  const KinematicInput& input() const { return u_; }
-  const IruInputConditioner& iru() const { return iru_; }
+  const KinematicInput& input() const { return front_.input(); }
+  const IruInputConditioner& iru() const { return front_.iru(); }
   const KinematicNoise& noise() const { return noise_; }
-  const KinematicNoiseModel& noise_model() const { return noise_model_; }
-  double t() const { return t_; }
-  double altitude_m() const { return altitude_m_; }
-  long skipped_measurements() const { return skipped_; }
+  const KinematicNoiseModel& noise_model() const { return front_.noise_model(); }
+  double t() const { return front_.t(); }
+  double altitude_m() const { return front_.altitude_m(); }
+  long skipped_measurements() const { return front_.skipped(); }
   const KinematicFilterParams& params() const { return params_; }
 
   // ChannelEstimate for vtas, alpha, beta, phi, theta from the posterior; `virtual_sensor[s]`
   // marks a state that no sensor feeds any more.
   void write_estimates(EstimatorOutput& out, const std::array<bool, kKinematicStates>& virtual_sensor) const;
   // signal, innovation and innovation_variance (eq. 19) of a slot's SensorStatus.
-  void write_status(int slot, SensorStatus& status) const { slots_.write_status(slot, status); }
+  void write_status(int slot, SensorStatus& status) const { front_.slots().write_status(slot, status); }
   // An output at the last reset: every slot's status with its threshold, the initial estimates.
   void start_output(EstimatorOutput& out, double threshold) const;
 
  private:
   KinematicFilterParams params_{};
-  KinematicSlots slots_;
-  IruInputConditioner iru_;
-  KinematicNoiseModel noise_model_;
+  KinematicFrontEnd front_;
   KinematicNoise noise_{};
   KinematicEkf ekf_;
-  KinematicInput u_ = KinematicInput::Zero();
   KinematicState x_prior_ = KinematicState::Zero();  // x(k|k-1) of this step
-  double t_ = 0.0;
-  double altitude_m_ = 0.0;              // GPS altitude, else pressure altitude (turbulence scales)
-  double turbulence_altitude_m_ = kNaN;  // where turbulence_ was evaluated
-  DrydenScales turbulence_{};
-  long skipped_ = 0;
 };
 
 }  // namespace fdi

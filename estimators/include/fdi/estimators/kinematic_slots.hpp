@@ -65,6 +65,8 @@ class KinematicSlots {
   }
   // signal, innovation and innovation_variance (eq. 19) of a slot's SensorStatus.
   void write_status(int slot, SensorStatus& status) const;
+  // An output at a reset: every slot's status with its threshold (no estimates yet).
+  void start_output(EstimatorOutput& out, double t, double threshold) const;
 
  private:
   double slot_variance(int slot, const MeasurementFrame& frame, const KinematicState& x);
@@ -75,6 +77,11 @@ class KinematicSlots {
   double vtas_r_ = kNaN;    // R of V_TAS at the operating point (re-evaluated at 1 Hz)
   double vtas_r_t_ = kNaN;  // when vtas_r_ was evaluated
 };
+
+// ChannelEstimate for vtas, alpha, beta, phi, theta from x and P; `virtual_sensor[s]` marks a
+// state that no sensor feeds any more.
+void write_kinematic_estimates(EstimatorOutput& out, const KinematicState& x, const KinematicMatrix& P,
+                               const std::array<bool, kKinematicStates>& virtual_sensor, long skipped);
 
 // The states whose every sensor is excluded (flagged, when flagged sensors are excluded): they go
 // on from the kinematics alone.

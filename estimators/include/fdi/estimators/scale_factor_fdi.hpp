@@ -31,6 +31,7 @@ class ScaleFactorFdi {
     for (auto& w : window_) w.clear();
     for (auto& m : monitor_) m.reset();
     s_.fill(kNaN);
+    model_failure_.fill(false);
   }
 
   // After filter.predict(frame): scores every slot, then fuses each channel into the filter and
@@ -38,32 +39,64 @@ class ScaleFactorFdi {
   template <class Filter>
   void step(Filter& filter, const MeasurementFrame& frame, EstimatorOutput& out) {
     out.t = frame.t;
-    for (int i = 0; i < kKinematicSlots; ++i) score_slot(filter, i, frame.t, out.sensors[i]);
+    std::array<bool, kKinematicSlots> scored{};
+    for (int i = 0; i < kKinematicSlots; ++i) scored[i] = update_statistic(filter.innovation(i), i);
+    if (params_.model_failure_check)
+      for (int state = 0; state < kKinematicStates; ++state) update_model_failure(state);
+    for (int i = 0; i < kKinematicSlots; ++i) {
+      filter.write_status(i, out.sensors[i]);
+      judge_slot(i, scored[i], frame.t, out.sensors[i]);
+    }
     for (int state = 0; state < kKinematicStates; ++state) fuse_channel(filter, state, out);
     // A state no sensor feeds any more goes on from the kinematics alone: its variance grows with Q.
     filter.write_estimates(out, virtual_states(monitor_, params_.exclude_flagged));
+    for (int state = 0; state < kKinematicStates; ++state) out.estimates[state].model_failure = model_failure_[state];
   }
 
   // S of eq. (23) for a measurement slot, NaN before any sample.
   double scale_factor(int slot) const { return s_[slot]; }
   const SensorMonitor& monitor(int slot) const { return monitor_[slot]; }
  private:
-  template <class Filter>
-  void score_slot(const Filter& filter, int i, double t, SensorStatus& st) {
-    const SlotInnovation& in = filter.innovation(i);
-    st.used = false;
-    filter.write_status(i, st);
-    // The published score is the one the monitor judged at this step, NaN at steps it judged
-    // none (no new sample, window not full yet): scoring sweeps thresholds on exactly these.
-    st.score = kNaN;
-    if (in.present) {
+  // Pushes a present sample into the slot's window and updates S; true when S is a statistic to
+  // decide on (the window is full).
+  bool update_statistic(const SlotInnovation& in, int i) {
+    if (!in.present) return false;
+    if (params_.windowed_covariance) {
+      window_[i].push((in.innovation * in.innovation - in.hph) / in.r);
+      s_[i] = window_[i].mean();
+    } else {
       window_[i].push(in.innovation * in.innovation);  // eq. (20), diagonal
       s_[i] = (window_[i].mean() - in.hph) / in.r;     // eq. (23)
-      // A window that is not full yet is no statistic to decide on.
-      if (window_[i].full()) {
-        monitor_[i].update(t, s_[i]);
-        st.score = s_[i];
-      }
+    }
+    // A window that is not full yet is no statistic to decide on.
+    return window_[i].full();
+  }
+
+  static int state_of_slot(int i) { return i < 9 ? i / 3 : 3 + (i - 9); }
+
+  void update_model_failure(int state) {
+    const SlotRange range = KinematicSlots::slots_of_state(state);
+    int admitted = 0, above = 0, below = 0;
+    for (int i = range.first; i < range.first + range.count; ++i) {
+      if (monitor_[i].faulty() || !window_[i].full()) continue;
+      ++admitted;
+      above += s_[i] > params_.monitor.threshold;
+      below += s_[i] <= params_.monitor.threshold;
+    }
+    bool& failure = model_failure_[state];
+    if (!failure && admitted >= 2 && above == admitted) failure = true;
+    else if (failure && below == admitted) failure = false;
+  }
+
+  void judge_slot(int i, bool scored, double t, SensorStatus& st) {
+    st.used = false;
+    // The published score is the one the monitor judged at this step, NaN at steps it judged
+    // none (no new sample, window not full yet, the channel's model failed): scoring sweeps
+    // thresholds on exactly these.
+    st.score = kNaN;
+    if (scored && !model_failure_[state_of_slot(i)]) {
+      monitor_[i].update(t, s_[i]);
+      st.score = s_[i];
     }
     st.fault = monitor_[i].faulty();
     st.t_first_fault = monitor_[i].t_first_fault();
@@ -107,6 +140,7 @@ class ScaleFactorFdi {
   std::array<MovingMean, kKinematicSlots> window_{};  // eq. (20) diagonal, per slot
   std::array<SensorMonitor, kKinematicSlots> monitor_{};
   std::array<double, kKinematicSlots> s_{};
+  std::array<bool, kKinematicStates> model_failure_{};
 };
 
 }  // namespace fdi
