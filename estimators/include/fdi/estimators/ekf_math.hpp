@@ -32,16 +32,20 @@ template <int N>
 void ekf_scalar_update(Eigen::Matrix<double, N, 1>& x, Eigen::Matrix<double, N, N>& P,
                        const Eigen::Matrix<double, 1, N>& H, double innovation, double r) {
   using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
   const Vector PHt = P * H.transpose();
   const double s = H.dot(PHt) + r;  // eq. (19) for this measurement
   const Vector K = PHt / s;         // eq. (16)
   x += K * innovation;              // eq. (17)
-  // eq. (18): (I - K H) P (I - K H)^T + K r K^T, as A = P - K (H P), then A - (A H^T) K^T.
-  const Matrix A = P - K * PHt.transpose();
-  const Vector AHt = A * H.transpose();
-  P = A - AHt * K.transpose() + r * K * K.transpose();
-  P = 0.5 * (P + P.transpose());
+  // eq. (18): (I - K H) P (I - K H)^T + K r K^T, as A = P - K (H P), then A - (A H^T) K^T: three
+  // rank-one updates in place, without an N x N temporary (for N = 10 the temporaries cost as much
+  // as the arithmetic).
+  P.noalias() -= K * PHt.transpose();
+  const Vector AHt = P * H.transpose();
+  P.noalias() -= AHt * K.transpose();
+  const Vector rK = r * K;
+  P.noalias() += rK * K.transpose();
+  for (int i = 0; i < N; ++i)
+    for (int j = i + 1; j < N; ++j) P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));
 }
 
 }  // namespace fdi
