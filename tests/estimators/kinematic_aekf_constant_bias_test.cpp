@@ -56,7 +56,9 @@ struct WindowRun {
 class ConstantBias : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const FlightSpec spec = test::flight_spec("cruise", 60.0);
+    // 270 s: 255 s after kSettle, 255 windows of N = 100 (every channel at the 100 Hz base rate
+    // here), enough for the sd ratio below to be known to 5 %.
+    const FlightSpec spec = test::flight_spec("cruise", 270.0);
     budget_ = test::white_noise_budget(spec.rate_hz);
     r_ = std::pow(budget_[Channel::vtas].noise_sigma, 2);  // the whole R: the budget has no bias
     bias_ = kBiasInSigmas * std::sqrt(r_);
@@ -138,9 +140,11 @@ TEST_F(ConstantBias, TheWindowAveragesTheNoiseButNotTheBias) {
   // Same mean S for both windows ...
   EXPECT_NEAR(short_w.mean, long_w.mean,
               5.0 * std::hypot(short_w.sd / std::sqrt(short_w.count), long_w.sd / std::sqrt(long_w.count)));
-  // ... while the spread about it, the noise part, shrinks as 1 / sqrt(N): a factor 2 here (the
-  // ratio of two sample sds of 45 and 180 values is known to about 12 %).
-  EXPECT_NEAR(short_w.sd / long_w.sd, std::sqrt(100.0 / 25.0), 0.5);
+  // ... while the spread about it, the noise part, shrinks as 1 / sqrt(N): a factor 2 here. The
+  // ratio of two sample sds of n1 and n2 independent values has the relative standard error
+  // sqrt(1 / (2 (n1 - 1)) + 1 / (2 (n2 - 1))) (normal values; 5 % for 1 020 and 255): bound at 5 sigma.
+  const double rel_se = std::sqrt(0.5 / (short_w.count - 1) + 0.5 / (long_w.count - 1));
+  EXPECT_NEAR(short_w.sd / long_w.sd, 2.0, 5.0 * 2.0 * rel_se);
 }
 
 }  // namespace kinematic_aekf_constant_bias_test
