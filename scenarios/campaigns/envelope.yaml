@@ -2,7 +2,8 @@
 # anywhere in the first 80 s of the flight (during the pull-up of pitch-up, the steady sideslip,
 # the climbing turn, the initial climb of the take-off through the wind table and its moderate
 # turbulence, the 30-minute eastbound cruise), a fault-free set on every flight, 20 Monte Carlo
-# samples per flight, every estimator of the default file. `fdibench report DB --by flight` gives
+# samples per flight, every estimator of the default file (and the wind-aware AEKF without its lift
+# reference: scenarios/estimators/envelope.yaml). `fdibench report DB --by flight` gives
 # its per-flight table: pooled over flights, a failure in one phase of flight hides.
 #
 # Not yet in it (issue 15, section 1): a descent through a wind gradient with a turn, and an
@@ -20,7 +21,7 @@ flights:
   - {name: climb-turn, file: ../flights/climb-turn.yaml}
   - {name: takeoff-climb, file: ../flights/takeoff-climb.yaml}
 sensors: ../sensors/default.yaml
-estimators: ../estimators/default.yaml
+estimators: ../estimators/envelope.yaml
 dispersions:
   monte_carlo:
     runs: 20

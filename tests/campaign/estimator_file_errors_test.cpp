@@ -317,6 +317,22 @@ TEST(EstimatorFiles, VanEykerenChuFileHoldsThePapersThreeEstimatorsAtTheirDefaul
   }
 }
 
+// scenarios/estimators/envelope.yaml (the envelope campaign's) holds default.yaml's estimators by type
+// and name, and the wind-aware AEKF once more without its lift reference.
+TEST(EstimatorFiles, EnvelopeFileHoldsTheDefaultEstimatorsAndTheWindAekfWithoutItsLiftReference) {
+  const auto specs = load_estimator_file(test::source_path("scenarios/estimators/envelope.yaml"));
+  const auto defaults = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
+  ASSERT_EQ(specs.size(), defaults.size() + 1);
+  for (std::size_t i = 0; i < defaults.size(); ++i) {
+    EXPECT_EQ(specs[i].type, defaults[i].type);
+    EXPECT_EQ(specs[i].name, defaults[i].name);
+  }
+  EXPECT_EQ(specs.back().type, "wind_kinematic_aekf");
+  const auto& p = std::any_cast<const WindKinematicAekfParams&>(specs.back().params);
+  EXPECT_FALSE(p.lift.enabled);
+  EXPECT_TRUE(std::any_cast<const WindKinematicAekfParams&>(specs[4].params).lift.enabled);
+}
+
 // Keys reach the params with their units converted, and an omitted name is the type.
 TEST(EstimatorFiles, KeysReachTheParamsInSIUnits) {
   const fs::path dir = fs::temp_directory_path() / ("fdibench-estimator-file-" + std::to_string(::getpid()));
