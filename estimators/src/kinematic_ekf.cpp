@@ -17,17 +17,9 @@ void KinematicEkf::reset(const KinematicState& x0, const KinematicMatrix& P0) {
 void KinematicEkf::predict(const KinematicInput& u, double dt, double g, KinematicIntegrator integrator,
                            const KinematicNoise& noise) {
   lin_ = kinematic_linearization(x_, u, g);  // eq. (13) at x(k-1|k-1)
-  const KinematicState& k1 = lin_.xdot;
   // eq. (10): the input is the zero-order hold of the measured u over the step.
-  if (integrator == KinematicIntegrator::rk2) {
-    const KinematicState k2 = kinematic_derivative(x_ + 0.5 * dt * k1, u, g);
-    x_ += dt * k2;
-  } else {
-    const KinematicState k2 = kinematic_derivative(x_ + 0.5 * dt * k1, u, g);
-    const KinematicState k3 = kinematic_derivative(x_ + 0.5 * dt * k2, u, g);
-    const KinematicState k4 = kinematic_derivative(x_ + dt * k3, u, g);
-    x_ += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
+  x_ = integrate_held_input(x_, lin_.xdot, dt, integrator,
+                            [&](const KinematicState& x) { return kinematic_derivative(x, u, g); });
   const KinematicTransition tr = kinematic_transition(lin_.F, dt);
   const KinematicInputMatrix gamma = tr.phi_integral * lin_.G;  // eq. (15)
   KinematicMatrix Qd = gamma * noise.input_cov * gamma.transpose();  // eq. (14)

@@ -49,9 +49,11 @@ MeasurementPrediction predict_measurement(const MeasurementModel& m, const Kinem
   return out;
 }
 
+double wrapped_angle(double a) { return std::abs(a) > kPi ? std::remainder(a, 2.0 * kPi) : a; }
+
 double measurement_innovation(const MeasurementModel& m, double z, double z_hat) {
   const double nu = z - z_hat;
-  return m.angle && std::abs(nu) > kPi ? std::remainder(nu, 2.0 * kPi) : nu;
+  return m.angle ? wrapped_angle(nu) : nu;
 }
 
 }  // namespace fdi

@@ -8,6 +8,7 @@
 
 #include "fdi/estimators/frame_values.hpp"
 #include "fdi/estimators/kinematic_ekf.hpp"
+#include "fdi/estimators/kinematic_measurement.hpp"
 #include "fdi/estimators/measurement_noise.hpp"
 #include "fdi/models/constants.hpp"
 
@@ -34,8 +35,6 @@ namespace {
 constexpr Channel kGps[3] = {Channel::gps_vn, Channel::gps_ve, Channel::gps_vd};
 // Without a GPS velocity in the first frame the wind starts at zero, this uncertain.
 constexpr double kFallbackSigmaWindMps = 20.0;
-
-double wrapped(double angle) { return std::abs(angle) > kPi ? std::remainder(angle, 2.0 * kPi) : angle; }
 
 }  // namespace
 
@@ -75,19 +74,17 @@ void WindKinematicFilter::reset(const MeasurementFrame& first) {
   lin_ = WindLinearization{};
 }
 
-WindMatrix WindKinematicFilter::continuous_model_noise() const {
+WindMatrix WindKinematicFilter::continuous_model_noise(const KinematicState& rate_error_psd) const {
   using namespace kin;
   WindMatrix Qc = WindMatrix::Zero();
   const ModelErrorParams& me = params_.model_error;
   if (!me.enabled) return Qc;
-  // The kinematic states keep the rate-error bounds of kinematic_aekf (IRU, Earth rotation,
-  // gravity); the turbulence is the wind's now, not white noise on their rates.
-  const IruInputConditioner& iru = front_.iru();
-  const KinematicState b = front_.noise_model().rate_error_bound(kinematic_part(x_), iru.f_iru(), iru.omega());
+  // The kinematic states keep the rate-error densities of kinematic_aekf (IRU, Earth rotation,
+  // gravity; KinematicNoiseModel without turbulence), psi phi's; the turbulence is the wind's
+  // now, not white noise on their rates.
+  Qc.diagonal().head<kKinematicStates>() = rate_error_psd;
+  Qc(wind::kPsi, wind::kPsi) = rate_error_psd[kPhi];
   const double k2 = me.lag_fraction * me.lag_fraction;
-  const KinematicState& f = front_.noise_model().sensor_rate_hz();
-  for (int j = 0; j < kKinematicStates; ++j) Qc(j, j) = b[j] * b[j] / (k2 * f[j]);
-  Qc(wind::kPsi, wind::kPsi) = b[kPhi] * b[kPhi] / (k2 * f[kPhi]);
   // The wind: the gust rate of the design turbulence at this altitude (Dryden, white above V / L:
   // 2 sigma_u^2 V / L_u along the path, 3 sigma^2 V / L across it), and the mean wind's change.
   const double V = std::max(x_[kV], 1.0);
@@ -110,7 +107,7 @@ WindMatrix WindKinematicFilter::continuous_model_noise() const {
   Qc.block<3, 3>(0, wind::kWn) = BaQ;
   Qc.block<3, 3>(wind::kWn, 0) = BaQ.transpose();
   Qc.block<3, 3>(wind::kWn, wind::kWn) = q.asDiagonal();
-  Qc(wind::kLiftBias, wind::kLiftBias) = lift_.bias_psd(iru.omega_dot().y(), qbar_Pa_);
+  Qc(wind::kLiftBias, wind::kLiftBias) = lift_.bias_psd(front_.iru().omega_dot().y(), qbar_Pa_);
   return Qc;
 }
 
@@ -118,19 +115,13 @@ void WindKinematicFilter::propagate(double dt) {
   const double g = params_.gravity_mps2, tau = lift_.params().bias_tau_s;
   const KinematicInput& u = front_.input();
   const IruInputConditioner& iru = front_.iru();
-  const KinematicInputCovariance input_cov =
-      front_.noise_model().evaluate(kinematic_part(x_), iru.f_iru(), iru.omega(), DrydenScales{}).input_cov;
-  const WindMatrix Qc = continuous_model_noise();
+  // Without turbulence: the input noise and the rate-error densities only.
+  const KinematicNoise noise = front_.noise_model().evaluate(kinematic_part(x_), iru.f_iru(), iru.omega(), DrydenScales{});
+  const KinematicInputCovariance& input_cov = noise.input_cov;
+  const WindMatrix Qc = continuous_model_noise(noise.model_psd);
   lin_ = wind_kinematic_linearization(x_, u, g, tau);  // eq. (13) at x(k-1|k-1)
-  const WindState& k1 = lin_.xdot;
-  if (params_.integrator == KinematicIntegrator::rk2) {
-    x_ += dt * wind_kinematic_derivative(x_ + 0.5 * dt * k1, u, g, tau);
-  } else {
-    const WindState k2 = wind_kinematic_derivative(x_ + 0.5 * dt * k1, u, g, tau);
-    const WindState k3 = wind_kinematic_derivative(x_ + 0.5 * dt * k2, u, g, tau);
-    const WindState k4 = wind_kinematic_derivative(x_ + dt * k3, u, g, tau);
-    x_ += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
+  x_ = integrate_held_input(x_, lin_.xdot, dt, params_.integrator,
+                            [&](const WindState& x) { return wind_kinematic_derivative(x, u, g, tau); });
   // F = blockdiag(F_6, 0_3, -1 / tau): the kinematic states and psi, the wind, b_L
   // (wind_kinematic_linearization); Phi and its integral are block-diagonal alike, and the
   // propagation of eqs. (11), (14), (15) is written by blocks (a 10 x 10 product costs 3 times
@@ -179,7 +170,7 @@ void WindKinematicFilter::evaluate_aiding(const MeasurementFrame& frame) {
   if (fresh(Channel::psi)) {
     AidingSample& a = aiding_[0];
     a.present = true;
-    a.innovation = wrapped(frame(Channel::psi) - x_[wind::kPsi]);
+    a.innovation = wrapped_angle(frame(Channel::psi) - x_[wind::kPsi]);
     a.r = measurement_variance(budget_[Channel::psi], x_[wind::kPsi], true);
     a.H[wind::kPsi] = 1.0;
   }

@@ -29,6 +29,17 @@ inline constexpr int kTransitionOrder = 3;
 using KinematicTransition = EkfTransition<kKinematicStates>;
 KinematicTransition kinematic_transition(const KinematicMatrix& F, double dt);
 
+// x(k) from x(k-1) over dt with the input held (eq. 10), RK2 or RK4; k1 = f(x(k-1)), f the
+// derivative at a state (the input inside it).
+template <class State, class Derivative>
+State integrate_held_input(const State& x, const State& k1, double dt, KinematicIntegrator integrator, Derivative f) {
+  if (integrator == KinematicIntegrator::rk2) return x + dt * f(State(x + 0.5 * dt * k1));
+  const State k2 = f(State(x + 0.5 * dt * k1));
+  const State k3 = f(State(x + 0.5 * dt * k2));
+  const State k4 = f(State(x + dt * k3));
+  return x + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
 class KinematicEkf {
  public:
   void reset(const KinematicState& x0, const KinematicMatrix& P0);

@@ -46,6 +46,8 @@ inline MeasurementPrediction predict_measurement(const MeasurementModel& m, cons
   return predict_measurement(m, x, u, xdot, F, AirPath(x));
 }
 
+// An angle difference wrapped to [-pi, pi].
+double wrapped_angle(double a);
 // z - z_hat, wrapped for angles.
 double measurement_innovation(const MeasurementModel& m, double z, double z_hat);
 

@@ -85,7 +85,8 @@ class WindKinematicFilter {
   bool update_full(const WindRow& H, double innovation, double r);
   void propagate(double dt);
   void evaluate_aiding(const MeasurementFrame& frame);
-  WindMatrix continuous_model_noise() const;
+  // Q_c of the step: the kinematic states' rate-error densities, the wind's, b_L's.
+  WindMatrix continuous_model_noise(const KinematicState& rate_error_psd) const;
 
   KinematicFilterParams params_{};
   WindModelParams wind_params_{};
