@@ -9,10 +9,6 @@
 
 namespace fdi {
 
-bool selects_estimator(const std::string& request, const std::string& name) {
-  return request.empty() || name == request || estimator_base_name(name) == request;
-}
-
 std::string outcomes_csv(const std::vector<RunRecord>& records, const std::string& estimator) {
   std::string out = "fault_case,estimator,failed,detected,missed,late,exact,dtp\n";
   for (const RunRecord& r : records) {

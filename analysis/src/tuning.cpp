@@ -181,6 +181,10 @@ TuningPoint tuning_point(double threshold, std::span<const TuningRun> runs, std:
 
 std::string estimator_base_name(const std::string& variant) { return variant.substr(0, variant.find('[')); }
 
+bool selects_estimator(const std::string& request, const std::string& name) {
+  return request.empty() || name == request || estimator_base_name(name) == request;
+}
+
 EstimatorTuning tune_estimator(const std::string& estimator, std::span<const TuningRun> runs,
                                std::span<const double> thresholds) {
   EstimatorTuning out;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "fdi/analysis/outcomes_csv.hpp"
+#include "fdi/analysis/tuning.hpp"
 
 namespace fdi {
 namespace outcomes_csv_test {

@@ -2,16 +2,13 @@
 
 #include <algorithm>
 
+#include "fdi/analysis/tuning.hpp"
 #include "fdi/analysis/tuning_thresholds.hpp"
 #include "fdi/parsing/yaml_decoder.hpp"
 #include "fdi/store/score_json.hpp"
 
 namespace fdi {
 namespace {
-
-bool selects(const std::string& request, const std::string& variant) {
-  return request.find('[') == std::string::npos ? estimator_base_name(variant) == request : variant == request;
-}
 
 void add_unique(std::vector<std::string>& v, const std::string& s) {
   if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
@@ -29,7 +26,7 @@ std::vector<std::string> stored_estimators(const std::vector<StoredRun>& runs) {
 std::vector<TuningRun> tuning_runs(const std::vector<StoredRun>& runs, const std::string& estimator) {
   std::vector<std::string> variants;
   for (const std::string& n : stored_estimators(runs))
-    if (selects(estimator, n)) variants.push_back(n);
+    if (selects_estimator(estimator, n)) variants.push_back(n);
   std::vector<TuningRun> out;
   for (const StoredRun& r : runs) {
     if (!r.ok) {
@@ -37,7 +34,7 @@ std::vector<TuningRun> tuning_runs(const std::vector<StoredRun>& runs, const std
       continue;
     }
     for (const StoredScore& s : r.estimators)
-      if (selects(estimator, s.estimator))
+      if (selects_estimator(estimator, s.estimator))
         out.push_back({r.run_key, r.fault_case, s.estimator, false, score_from_json(s.score_json)});
   }
   return out;
@@ -58,7 +55,8 @@ std::vector<EstimatorTuning> tune_store(const ResultsStore& store, const TuneReq
   if (request.estimator.empty()) {
     for (const std::string& n : names) add_unique(requested, estimator_base_name(n));
   } else {
-    if (std::none_of(names.begin(), names.end(), [&](const std::string& n) { return selects(request.estimator, n); })) {
+    const auto selected = [&](const std::string& n) { return selects_estimator(request.estimator, n); };
+    if (std::none_of(names.begin(), names.end(), selected)) {
       std::vector<std::string> candidates;
       for (const std::string& n : names) add_unique(candidates, estimator_base_name(n));
       for (const std::string& n : names) add_unique(candidates, n);

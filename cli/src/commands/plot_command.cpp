@@ -15,6 +15,7 @@
 
 #include "fdi/analysis/estimation_table.hpp"
 #include "fdi/analysis/outcomes_csv.hpp"
+#include "fdi/analysis/tuning.hpp"
 #include "fdi/analysis/tuning_writers.hpp"
 #include "commands.hpp"
 #include "fdi/models/constants.hpp"

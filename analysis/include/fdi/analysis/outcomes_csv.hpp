@@ -8,10 +8,6 @@
 
 namespace fdi {
 
-// True when `request` is empty, is `name` or is the estimator `name` is a variant of
-// (estimator_base_name): how the plots pick an estimator.
-bool selects_estimator(const std::string& request, const std::string& name);
-
 // Header fault_case,estimator,failed,detected,missed,late,exact,dtp, then the records of the
 // estimators `estimator` selects; a failed run is neither detected, missed nor late, and has no DTP.
 std::string outcomes_csv(const std::vector<RunRecord>& records, const std::string& estimator);

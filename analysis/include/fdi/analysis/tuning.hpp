@@ -88,6 +88,10 @@ struct EstimatorTuning {
 
 // The estimator's part of a name: "aekf" for "aekf[window=50]".
 std::string estimator_base_name(const std::string& variant);
+// True when `request` is empty, is `name` or is the estimator `name` is a variant of: how the
+// plots, the outcome CSV and tune pick an estimator ("aekf" selects every aekf[...] variant,
+// "aekf[window=50]" that one).
+bool selects_estimator(const std::string& request, const std::string& name);
 
 // `runs` holds the runs of every variant of `estimator`, in any order.
 EstimatorTuning tune_estimator(const std::string& estimator, std::span<const TuningRun> runs,
