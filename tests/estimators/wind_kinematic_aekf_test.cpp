@@ -66,6 +66,15 @@ TEST(WindKinematicAekf, SlowCommonRunawayDuringThePullUpIsIsolatedAndTheHealthyV
   }
 }
 
+TEST(KinematicSlots, StateOfSlotInvertsSlotsOfState) {
+  int slots = 0;
+  for (int state = 0; state < kKinematicStates; ++state) {
+    const SlotRange r = KinematicSlots::slots_of_state(state);
+    for (int i = r.first; i < r.first + r.count; ++i, ++slots) EXPECT_EQ(KinematicSlots::state_of_slot(i), state);
+  }
+  EXPECT_EQ(slots, kKinematicSlots);
+}
+
 // A filter stand-in for ScaleFactorFdi: scripted innovations on the alpha slots only.
 struct ScriptedFilter {
   std::array<SlotInnovation, kKinematicSlots> in{};

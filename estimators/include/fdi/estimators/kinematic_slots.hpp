@@ -63,6 +63,8 @@ class KinematicSlots {
   static SlotRange slots_of_state(int state) {
     return state < 3 ? SlotRange{3 * state, 3} : SlotRange{9 + (state - 3), 1};
   }
+  // Its inverse: the state a slot measures.
+  static int state_of_slot(int slot) { return slot < 9 ? slot / 3 : 3 + (slot - 9); }
   // signal, innovation and innovation_variance (eq. 19) of a slot's SensorStatus.
   void write_status(int slot, SensorStatus& status) const;
   // An output at a reset: every slot's status with its threshold (no estimates yet).

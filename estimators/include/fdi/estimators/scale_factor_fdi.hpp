@@ -56,6 +56,7 @@ class ScaleFactorFdi {
   // S of eq. (23) for a measurement slot, NaN before any sample.
   double scale_factor(int slot) const { return s_[slot]; }
   const SensorMonitor& monitor(int slot) const { return monitor_[slot]; }
+
  private:
   // Pushes a present sample into the slot's window and updates S; true when S is a statistic to
   // decide on (the window is full).
@@ -71,8 +72,6 @@ class ScaleFactorFdi {
     // A window that is not full yet is no statistic to decide on.
     return window_[i].full();
   }
-
-  static int state_of_slot(int i) { return i < 9 ? i / 3 : 3 + (i - 9); }
 
   void update_model_failure(int state) {
     const SlotRange range = KinematicSlots::slots_of_state(state);
@@ -94,7 +93,7 @@ class ScaleFactorFdi {
     // none (no new sample, window not full yet, the channel's model failed): scoring sweeps
     // thresholds on exactly these.
     st.score = kNaN;
-    if (scored && !model_failure_[state_of_slot(i)]) {
+    if (scored && !model_failure_[KinematicSlots::state_of_slot(i)]) {
       monitor_[i].update(t, s_[i]);
       st.score = s_[i];
     }
