@@ -96,12 +96,13 @@ WindMatrix WindKinematicFilter::continuous_model_noise(const KinematicState& rat
     q << std::max(q_u, q_v), std::max(q_u, q_v), 3.0 * s.sigma_mps.z() * s.sigma_mps.z() * V / s.length_m.z();
   }
   // A steady wind rate g_v |h_dot| + g_h V, by the lag rule of the rate errors at the GPS rate.
-  const double climb = std::abs(predict_ground_velocity(x_).v_ned.z());
+  const WindNoiseGeometry geo = wind_noise_geometry(x_);
+  const double climb = std::abs(geo.v_ned.z());
   const double rate = wind_params_.vertical_gradient_per_s * climb + wind_params_.horizontal_gradient_per_s * V;
   const double f_gps = budget_[Channel::gps_vn].rate_hz > 0.0 ? budget_[Channel::gps_vn].rate_hz : 1.0;
   q += Vec3::Constant(rate * rate / (k2 * f_gps));
   // B q B^T by its blocks: B is -J^-1 C_bn on the air-relative states, I on the wind.
-  const Mat3 Ba = wind_noise_input(x_).topRows<3>();
+  const Mat3& Ba = geo.air_block;
   const Mat3 BaQ = Ba * q.asDiagonal();
   Qc.topLeftCorner<3, 3>() += BaQ * Ba.transpose();
   Qc.block<3, 3>(0, wind::kWn) = BaQ;

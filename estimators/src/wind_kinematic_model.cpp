@@ -55,12 +55,16 @@ WindLinearization wind_kinematic_linearization(const WindState& x, const Kinemat
   return L;
 }
 
-WindNoiseMatrix wind_noise_input(const WindState& x) {
+WindNoiseGeometry wind_noise_geometry(const WindState& x) {
   const AirPath air(kinematic_part(x));
   const Mat3 C = euler_rotation(x[kin::kPhi], x[kin::kTheta], x[wind::kPsi]).C;
-  WindNoiseMatrix B = WindNoiseMatrix::Zero();
   // v_air_body = C_bn (v_ground - w): dw moves it by -C_bn dw, and (V, alpha, beta) by J^-1 of that.
-  B.topRows<3>() = -air.J.inverse() * C.transpose();
+  return {-air.J.inverse() * C.transpose(), C * air.v_air_body + x.segment<3>(wind::kWn)};
+}
+
+WindNoiseMatrix wind_noise_input(const WindState& x) {
+  WindNoiseMatrix B = WindNoiseMatrix::Zero();
+  B.topRows<3>() = wind_noise_geometry(x).air_block;
   B.block<3, 3>(wind::kWn, 0) = Mat3::Identity();
   return B;
 }

@@ -58,6 +58,13 @@ WindLinearization wind_kinematic_linearization(const WindState& x, const Kinemat
 // How a white wind rate (NED, m/s^2) enters the state: +I on the wind, and -d(V, alpha, beta)/d(v_air)
 // C_bn on the air-relative states (the ground velocity does not see it).
 WindNoiseMatrix wind_noise_input(const WindState& x);
+// Its air-relative block, -J^-1 C_bn, and the ground velocity C_nb v_air + w at the same x, from
+// one evaluation of the air path and the rotation (the filter needs both at every step).
+struct WindNoiseGeometry {
+  Mat3 air_block;
+  Vec3 v_ned;
+};
+WindNoiseGeometry wind_noise_geometry(const WindState& x);
 
 // The GPS ground velocity, NED: h = C_nb v_air_body(V, alpha, beta) + w, and its rows.
 struct GroundVelocityPrediction {
