@@ -195,7 +195,7 @@ void BM_flight_rhs(benchmark::State& state) {
     return;
   }
   const fdi::SimulationSetup& s = loaded.flight->setup;
-  const fdi::FlightModel model = fdi::make_flight_model(*s.aircraft, s.environment, *s.commands);
+  const fdi::FlightModel model = fdi::make_flight_model(s);
   const std::vector<double>& y = s.initial_state;
   const double t = 1.0;
   time_rhs(state, y.size(), false, [&](std::vector<double>& ydot, fdi::TruthSample* out) {
@@ -315,7 +315,7 @@ void BM_cruise_rhs(benchmark::State& state, bool truth) {
     return;
   }
   const fdi::SimulationSetup& s = p.flight->setup;
-  const fdi::FlightModel model = fdi::make_flight_model(*s.aircraft, s.environment, *s.commands);
+  const fdi::FlightModel model = fdi::make_flight_model(s);
   const std::vector<double>& y = s.initial_state;
   const double t = 1.0;
   time_rhs(state, y.size(), truth, [&](std::vector<double>& ydot, fdi::TruthSample* out) {

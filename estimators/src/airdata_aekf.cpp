@@ -204,7 +204,7 @@ void AirdataAekf::fill_fdi_inputs(const MeasurementFrame& frame) {
   if (n > 0) {
     const double alpha_cg = median_of_three(v, n) - (h_alpha_mean_.value - point_.alpha);
     const double q_hat = z.omega_body.y() * lift_.chord_m() / (2.0 * point_.tas_mps);
-    in.cl_at_measured_alpha = lift_.lift(alpha_cg, point_.mach, q_hat).cl;
+    in.cl_at_measured_alpha = lift_.lift(alpha_cg, point_.mach, q_hat, z.configuration).cl;
   } else {
     in.cl_at_measured_alpha = kNaN;
   }
@@ -213,7 +213,7 @@ void AirdataAekf::fill_fdi_inputs(const MeasurementFrame& frame) {
   in.delta_isa_K = x_prior_[kDeltaIsa];
   in.z_c_m = x_prior_[kZc];
   in.mach = point_.mach;
-  in.configuration = lift_.configuration(point_.mach);  // read from the nominal lift curve
+  in.configuration = lift_.high_lift_class(z.configuration);  // from the flaps' lift curve
 }
 
 bool AirdataAekf::update(const AirdataObservation& h, double z, double r) {

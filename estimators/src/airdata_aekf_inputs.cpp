@@ -42,6 +42,7 @@ void AirdataInputConditioner::read(const MeasurementFrame& frame, double dt, int
   *refused += iru_.update(frame);
   force_fresh_ = fresh_f && usable(frame, Channel::fx) && usable(frame, Channel::fy) && usable(frame, Channel::fz);
   z_.omega_body = iru_.omega();
+  z_.configuration = frame.configuration;
 
   if (usable(frame, Channel::phi) && usable(frame, Channel::theta) && usable(frame, Channel::psi)) {
     z_.c_bn = dcm_ned_to_body({frame(Channel::phi), frame(Channel::theta), frame(Channel::psi)});

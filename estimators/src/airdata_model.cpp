@@ -146,7 +146,7 @@ AirdataObservation load_factor_observation(const AirdataPoint& p, const AirdataS
   // C_L(alpha, M, q_hat) + b_CL, q_hat = q c / (2 V).
   const double q_hat = z.omega_body.y() * lift.chord_m() / (2.0 * p.tas_mps);
   const AirdataRow dqhat = (-q_hat / p.tas_mps) * p.dtas;
-  const LiftCoefficient cl = lift.lift(p.alpha, p.mach, q_hat);
+  const LiftCoefficient cl = lift.lift(p.alpha, p.mach, q_hat, z.configuration);
   const double c = cl.cl + x[kBcl];
   AirdataRow dc = cl.dcl_dalpha * p.dalpha + cl.dcl_dmach * p.dmach + cl.dcl_dqhat * dqhat;
   dc[kBcl] += 1.0;

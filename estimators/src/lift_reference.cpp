@@ -57,6 +57,7 @@ LiftMeasurement LiftReference::measure(const MeasurementFrame& frame, double a_x
   m.z = -a_z;
   m.a_x = a_x;
   m.q_rate = q_rate;
+  m.configuration = frame.configuration;
   m.var_z = var_fz_;
   const double ps = channel_median(frame, Channel::ps), pt = channel_median(frame, Channel::pt);
   if (!(std::isfinite(ps) && std::isfinite(pt) && ps > 0.0 && pt > ps)) return m;
@@ -85,7 +86,7 @@ LiftPrediction LiftReference::predict(const WindState& x, const LiftMeasurement&
     dq[kin::kV] = *rho * V;
   }
   const double q_hat = m.q_rate * model_.chord_m() / (2.0 * V);
-  const LiftCoefficient cl = model_.lift(alpha, m.mach, q_hat);
+  const LiftCoefficient cl = model_.lift(alpha, m.mach, q_hat, m.configuration);
   const double c = cl.cl + x[wind::kLiftBias];
   const double k = model_.wing_area_m2() / model_.mass_kg();
   const double ca = std::cos(alpha), ta = std::tan(alpha);

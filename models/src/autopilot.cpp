@@ -71,7 +71,7 @@ double counted_damping(double natural, const LoopGains& g) {
 
 Autopilot::Autopilot(const Aircraft& ac, const Environment& env, const TrimResult& trim,
                      AutopilotParams params, std::vector<Manoeuvre> manoeuvres,
-                     std::vector<ControlInput> open_loop)
+                     std::vector<ControlInput> open_loop, const ConfigurationPlan& configuration)
     : p_(params),
       eff_(control_effectiveness(ac, env, trim)),
       lateral_inverse_(eff_.lateral.inverse()),
@@ -118,7 +118,7 @@ Autopilot::Autopilot(const Aircraft& ac, const Environment& env, const TrimResul
   air_profile_ = env.atmosphere_profile;
   wind_ = env.wind;
   plan_path(trim);
-  schedule_effectiveness(ac, env, trim);
+  schedule_effectiveness(ac, env, trim, configuration);
 
   plan_manoeuvres(ac, trim);
 }
@@ -225,26 +225,77 @@ void Autopilot::plan_manoeuvres(const Aircraft& ac, const TrimResult& trim) {
   }
 }
 
-void Autopilot::schedule_effectiveness(const Aircraft& ac, const Environment& env, const TrimResult& ref) {
-  eff_schedule_ = EffectivenessSchedule(eff_, ref.truth.mach);
-  // Along each speed schedule, level trims at its speed wherever its Mach has grown by
-  // kScheduleMachStep since the last point, and at its target.
-  double from = ref.truth.altitude_m;
-  for (const PathSegment& seg : path_) {
-    if (seg.schedule >= 0 && seg.kind != PathKind::attitude)
-      schedule_segment(ac, env, ref, schedules_[static_cast<size_t>(seg.schedule)], from, seg.altitude_m);
-    from = seg.altitude_m;
+void Autopilot::schedule_effectiveness(const Aircraft& ac, const Environment& env, const TrimResult& ref,
+                                       const ConfigurationPlan& plan) {
+  configuration_count_ = ac.aero().configuration_count();
+  trim_configuration_ = static_cast<int>(std::lround(ref.commands.configuration));
+  // A plan that never moves the lever flies the trim's configuration alone.
+  const bool moves = !plan.changes.empty();
+  lowest_configuration_ = moves ? std::min(plan.lowest(), trim_configuration_) : trim_configuration_;
+  const int highest = moves ? std::max(plan.highest(), trim_configuration_) : trim_configuration_;
+  // Flown in one configuration, every segment of the path must have a point of the schedule; a
+  // flight that moves the flaps flies each configuration over part of the path only (clean flaps
+  // cannot fly a lift-off's speed, flaps 20 not a cruise's), so each configuration needs a point
+  // somewhere.
+  each_segment_needs_a_point_ = lowest_configuration_ == highest;
+  for (int c = lowest_configuration_; c <= highest; ++c) {
+    // The trim's configuration starts from the trim; another from a level trim at the trim's
+    // altitude and speed in it, where it has one (clean flaps may not fly a lift-off's speed).
+    eff_schedules_.emplace_back();
+    EffectivenessSchedule& sched = eff_schedules_.back();
+    int points = 0;
+    std::string last_error;
+    if (c == trim_configuration_) {
+      sched = EffectivenessSchedule(eff_, ref.truth.mach);
+      ++points;
+    } else {
+      TrimRequest rq;
+      rq.altitude_m = ref.truth.altitude_m;
+      rq.tas_mps = ref.tas_mps;
+      rq.heading_rad = ref.truth.psi;
+      rq.configuration = c;
+      try {
+        const TrimResult t = trim(ac, env, rq);
+        sched.add(t.truth.mach,
+                  refer_to(control_effectiveness(ac, env, t), t.truth, ref.truth, density_lapse_exponent_), 0.0);
+        ++points;
+      } catch (const TrimError& e) {
+        skipped_schedule_points_.push_back({c, rq.altitude_m, ref.truth.mach, e.what()});
+        last_error = e.what();
+      }
+    }
+    // Along each speed schedule, level trims at its speed wherever its Mach has grown by
+    // kScheduleMachStep since the last point, and at its target.
+    double from = ref.truth.altitude_m;
+    for (const PathSegment& seg : path_) {
+      if (seg.schedule >= 0 && seg.kind != PathKind::attitude)
+        points += schedule_segment(c, ac, env, ref, schedules_[static_cast<size_t>(seg.schedule)], from, seg.altitude_m);
+      from = seg.altitude_m;
+    }
+    if (points == 0)
+      refuse(fmt::format("the flight selects configuration '{}', in which no level trim along its path was found "
+                         "for the gain schedule; the last trim said: {}",
+                         ac.aero().configuration_name(c), last_error));
   }
 }
 
-void Autopilot::schedule_segment(const Aircraft& ac, const Environment& env, const TrimResult& ref,
-                                 const SpeedSchedule& sched, double from_m, double to_m) {
+ControlEffectiveness Autopilot::effectiveness_at(double configuration, double mach) const {
+  const ConfigurationBlend b = configuration_blend(configuration, configuration_count_);
+  const int lo = std::clamp(b.lower - lowest_configuration_, 0, static_cast<int>(eff_schedules_.size()) - 1);
+  const ControlEffectiveness e = eff_schedules_[static_cast<size_t>(lo)].at(mach);
+  if (b.weight == 0.0 || lo + 1 >= static_cast<int>(eff_schedules_.size())) return e;
+  return mix(e, eff_schedules_[static_cast<size_t>(lo + 1)].at(mach), b.weight);
+}
+
+int Autopilot::schedule_segment(int configuration, const Aircraft& ac, const Environment& env, const TrimResult& ref,
+                                const SpeedSchedule& sched, double from_m, double to_m) {
   const double lo = std::min(from_m, to_m), hi = std::max(from_m, to_m);
   const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / kScheduleAltitudeStepM)));
   double last_mach = -1.0;
   int trimmed = 0;
   double mach_lo = std::numeric_limits<double>::infinity(), mach_hi = -mach_lo;
   std::string last_error = "no point of it lies in the atmosphere model";
+  EffectivenessSchedule& out = eff_schedules_[static_cast<size_t>(configuration - lowest_configuration_)];
   for (int i = 0; i <= n; ++i) {
     const double h = lo + (hi - lo) * i / n;
     ScheduledSpeed v;
@@ -259,26 +310,28 @@ void Autopilot::schedule_segment(const Aircraft& ac, const Environment& env, con
     rq.altitude_m = h;
     rq.tas_mps = v.tas_mps;
     rq.heading_rad = ref.truth.psi;
+    rq.configuration = configuration;
     try {
       const TrimResult t = trim(ac, env, rq);
-      eff_schedule_.add(t.truth.mach,
-                        refer_to(control_effectiveness(ac, env, t), t.truth, ref.truth, density_lapse_exponent_),
-                        0.5 * kScheduleMachStep);
+      out.add(t.truth.mach, refer_to(control_effectiveness(ac, env, t), t.truth, ref.truth, density_lapse_exponent_),
+              0.5 * kScheduleMachStep);
       last_mach = mach;
       ++trimmed;
     } catch (const TrimError& e) {
       // No level flight there: the neighbours' numbers are interpolated (the schedule holds its
       // end points beyond them), and the point is reported.
-      skipped_schedule_points_.push_back({h, mach, e.what()});
+      skipped_schedule_points_.push_back({configuration, h, mach, e.what()});
       last_error = e.what();
     }
   }
   // Without a single point the loops would keep the trim's effectiveness all along the climb,
-  // the very mismatch the schedule is there to remove.
-  if (trimmed == 0)
+  // the very mismatch the schedule is there to remove (a flight that moves the flaps: the
+  // configuration as a whole needs a point, schedule_effectiveness).
+  if (trimmed == 0 && each_segment_needs_a_point_)
     refuse(fmt::format("no level trim along the speed schedule from {:.0f} to {:.0f} m (Mach {:.3f} to {:.3f}) "
                        "for its gain schedule; the last trim said: {}",
                        lo, hi, mach_lo, mach_hi, last_error));
+  return trimmed;
 }
 
 Autopilot::PathTarget Autopilot::segment_target(const PathSegment& seg, const TruthSample& s, double tas_mean,
@@ -341,7 +394,7 @@ Autopilot::LawPoint Autopilot::law_point(double t, const TruthSample& s, std::sp
   k.V = std::max(s.tas_mps, kMinSpeedMps);
   // The effectiveness at this Mach, referred to the trim's dynamic pressure and speed (the
   // scheduling below takes it from there).
-  k.e = eff_schedule_.at(s.mach);
+  k.e = effectiveness_at(s.configuration, s.mach);
   k.lateral_inverse = k.e.lateral.inverse();
   k.lift_damping = counted_damping(-k.e.alpha_rate_per_alpha, p_.pitch);
   k.side_force_damping = counted_damping(-k.e.beta_rate_per_beta, p_.yaw);

@@ -168,27 +168,23 @@ ControlEffectiveness refer_to(const ControlEffectiveness& e, const TruthSample& 
   return r;  // pitch_per_thrust: a lever arm over an inertia, the same everywhere
 }
 
-namespace {
-
-ControlEffectiveness lerp(const ControlEffectiveness& a, const ControlEffectiveness& b, double w) {
-  auto mix = [w](const auto& x, const auto& y) { return (1.0 - w) * x + w * y; };
+ControlEffectiveness mix(const ControlEffectiveness& a, const ControlEffectiveness& b, double w) {
+  auto lerp = [w](const auto& x, const auto& y) { return (1.0 - w) * x + w * y; };
   ControlEffectiveness r;
   r.dynamic_pressure_Pa = a.dynamic_pressure_Pa;
-  r.pitch_per_elevator = mix(a.pitch_per_elevator, b.pitch_per_elevator);
-  r.lateral = mix(a.lateral, b.lateral);
-  r.speed_per_throttle = mix(a.speed_per_throttle, b.speed_per_throttle);
-  r.pitch_per_thrust = mix(a.pitch_per_thrust, b.pitch_per_thrust);
-  r.load_factor_per_alpha = mix(a.load_factor_per_alpha, b.load_factor_per_alpha);
-  r.alpha_rate_per_alpha = mix(a.alpha_rate_per_alpha, b.alpha_rate_per_alpha);
-  r.pitch_per_alpha = mix(a.pitch_per_alpha, b.pitch_per_alpha);
-  r.pitch_per_pitch_rate = mix(a.pitch_per_pitch_rate, b.pitch_per_pitch_rate);
-  r.lateral_per_beta = mix(a.lateral_per_beta, b.lateral_per_beta);
-  r.lateral_per_rates = mix(a.lateral_per_rates, b.lateral_per_rates);
-  r.beta_rate_per_beta = mix(a.beta_rate_per_beta, b.beta_rate_per_beta);
+  r.pitch_per_elevator = lerp(a.pitch_per_elevator, b.pitch_per_elevator);
+  r.lateral = lerp(a.lateral, b.lateral);
+  r.speed_per_throttle = lerp(a.speed_per_throttle, b.speed_per_throttle);
+  r.pitch_per_thrust = lerp(a.pitch_per_thrust, b.pitch_per_thrust);
+  r.load_factor_per_alpha = lerp(a.load_factor_per_alpha, b.load_factor_per_alpha);
+  r.alpha_rate_per_alpha = lerp(a.alpha_rate_per_alpha, b.alpha_rate_per_alpha);
+  r.pitch_per_alpha = lerp(a.pitch_per_alpha, b.pitch_per_alpha);
+  r.pitch_per_pitch_rate = lerp(a.pitch_per_pitch_rate, b.pitch_per_pitch_rate);
+  r.lateral_per_beta = lerp(a.lateral_per_beta, b.lateral_per_beta);
+  r.lateral_per_rates = lerp(a.lateral_per_rates, b.lateral_per_rates);
+  r.beta_rate_per_beta = lerp(a.beta_rate_per_beta, b.beta_rate_per_beta);
   return r;
 }
-
-}  // namespace
 
 EffectivenessSchedule::EffectivenessSchedule(ControlEffectiveness reference, double reference_mach)
     : mach_{reference_mach}, eff_{reference} {}
@@ -207,7 +203,7 @@ ControlEffectiveness EffectivenessSchedule::at(double m) const {
   if (!(m < mach_.back())) return eff_.back();
   const size_t hi = static_cast<size_t>(std::upper_bound(mach_.begin(), mach_.end(), m) - mach_.begin());
   const size_t lo = hi - 1;
-  return lerp(eff_[lo], eff_[hi], (m - mach_[lo]) / (mach_[hi] - mach_[lo]));
+  return mix(eff_[lo], eff_[hi], (m - mach_[lo]) / (mach_[hi] - mach_[lo]));
 }
 
 }  // namespace fdi

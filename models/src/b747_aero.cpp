@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fdi/models/configuration.hpp"
 #include "fdi/models/constants.hpp"
 #include "fdi/models/validation.hpp"
 
@@ -29,36 +30,40 @@ bool B747FlightCondition::is_valid(std::string* why) const {
   return true;
 }
 
-bool B747AeroParams::is_valid(std::string* why) const {
-  if (!(wing_area_m2 > 0) || !(span_m > 0) || !(chord_m > 0))
-    return invalid(why, "area, span and chord must be positive");
-  if (conditions.empty()) return invalid(why, "at least one flight condition is needed");
+bool B747Configuration::is_valid(std::string* why) const {
+  const std::string n = "configuration '" + name + "': ";
+  if (conditions.empty()) return invalid(why, n + "at least one flight condition is needed");
   std::string sub;
   for (size_t i = 0; i < conditions.size(); ++i) {
-    if (!conditions[i].is_valid(&sub)) return invalid(why, sub);
+    if (!conditions[i].is_valid(&sub)) return invalid(why, n + sub);
     if (i > 0 && !(conditions[i].mach > conditions[i - 1].mach))
-      return invalid(why, "flight conditions must be in increasing Mach order");
-    if (!(alpha_min_rad < conditions[i].alpha_trim_rad))
-      return invalid(why, "alpha_min must lie below every trim alpha");
+      return invalid(why, n + "flight conditions must be in increasing Mach order");
   }
   return true;
 }
 
-B747Aero::B747Aero(const B747AeroParams& p) : p_(p) {
-  std::string why;
-  if (!p_.is_valid(&why)) throw std::invalid_argument("b747 aerodynamics: " + why);
-  ref_.area_m2 = p.wing_area_m2;
-  ref_.span_m = p.span_m;
-  ref_.chord_m = p.chord_m;
-  ref_.moment_point_struct_m = p.moment_reference_struct_m;
-  ref_.moment_transfer_sign = 1.0;  // the consistent transfer
-  // Trim may use the whole lift curve of the condition that stalls latest (the approach); at a
-  // cruise Mach a trim beyond that condition's CL_max simply has no solution.
-  for (const auto& c : p_.conditions) alpha_max_ = std::max(alpha_max_, c.alpha_stall_rad());
+bool B747AeroParams::is_valid(std::string* why) const {
+  if (!(wing_area_m2 > 0) || !(span_m > 0) || !(chord_m > 0))
+    return invalid(why, "area, span and chord must be positive");
+  if (configurations.empty()) return invalid(why, "at least one configuration is needed");
+  if (!(configuration_travel_s > 0)) return invalid(why, "the configuration travel time must be > 0 s");
+  std::string sub;
+  for (const auto& k : configurations) {
+    if (!k.is_valid(&sub)) return invalid(why, sub);
+    for (const auto& c : k.conditions)
+      if (!(alpha_min_rad < c.alpha_trim_rad)) return invalid(why, "alpha_min must lie below every trim alpha");
+  }
+  return true;
 }
 
-B747Aero::Blend B747Aero::blend(double mach) const {
-  const auto& c = p_.conditions;
+namespace {
+
+// Stability-axis coefficients of one local model: CL, CD, CY, Cl_s, Cm, Cn_s.
+struct Local {
+  double cl = 0, cd = 0, cy = 0, croll = 0, cm = 0, cn = 0;
+};
+
+B747Aero::Blend mach_blend(const std::vector<B747FlightCondition>& c, double mach) {
   const int n = static_cast<int>(c.size());
   if (n == 1 || mach <= c.front().mach) return {0, 0.0};
   if (mach >= c.back().mach) return {n - 1, 0.0};
@@ -73,12 +78,6 @@ B747Aero::Blend B747Aero::blend(double mach) const {
   return {i, s * s * (3.0 - 2.0 * s)};
 }
 
-namespace {
-
-// Stability-axis coefficients of one local model: CL, CD, CY, Cl_s, Cm, Cn_s.
-struct Local {
-  double cl = 0, cd = 0, cy = 0, croll = 0, cm = 0, cn = 0;
-};
 
 // Static lift: the straight line to the break, then a parabola tangent to it that reaches CL_max
 // with zero slope at the stall angle, then CL_max. C1 everywhere.
@@ -88,6 +87,12 @@ double bent_lift(const B747FlightCondition& c, double alpha) {
   const double width = c.alpha_stall_rad() - a_b;
   const double d = std::min(alpha - a_b, width);
   return c.cl_at_break() + c.cl_alpha * d * (1.0 - 0.5 * d / width);
+}
+
+Local mix(const Local& a, const Local& b, double w) {
+  const double v = 1.0 - w;
+  return {v * a.cl + w * b.cl,       v * a.cd + w * b.cd, v * a.cy + w * b.cy,
+          v * a.croll + w * b.croll, v * a.cm + w * b.cm, v * a.cn + w * b.cn};
 }
 
 Local evaluate(const B747FlightCondition& c, const AeroInput& in, double p_s, double r_s) {
@@ -112,7 +117,34 @@ Local evaluate(const B747FlightCondition& c, const AeroInput& in, double p_s, do
   return l;
 }
 
+// One configuration's coefficients: its conditions blended in Mach.
+Local configuration_coefficients(const B747Configuration& k, const AeroInput& in, double p_s, double r_s) {
+  const auto& conds = k.conditions;
+  const B747Aero::Blend b = mach_blend(conds, in.mach);
+  Local l = evaluate(conds[static_cast<size_t>(b.lower)], in, p_s, r_s);
+  if (b.weight > 0.0) l = mix(l, evaluate(conds[static_cast<size_t>(b.lower + 1)], in, p_s, r_s), b.weight);
+  return l;
+}
+
 }  // namespace
+
+B747Aero::B747Aero(const B747AeroParams& p) : p_(p) {
+  std::string why;
+  if (!p_.is_valid(&why)) throw std::invalid_argument("b747 aerodynamics: " + why);
+  ref_.area_m2 = p.wing_area_m2;
+  ref_.span_m = p.span_m;
+  ref_.chord_m = p.chord_m;
+  ref_.moment_point_struct_m = p.moment_reference_struct_m;
+  ref_.moment_transfer_sign = 1.0;  // the consistent transfer
+  // Trim may use the whole lift curve of the condition that stalls latest (the approach); at a
+  // cruise Mach a trim beyond that condition's CL_max simply has no solution.
+  for (const auto& k : p_.configurations)
+    for (const auto& c : k.conditions) alpha_max_ = std::max(alpha_max_, c.alpha_stall_rad());
+}
+
+B747Aero::Blend B747Aero::blend(double mach, int configuration) const {
+  return mach_blend(p_.configurations[static_cast<size_t>(configuration)].conditions, mach);
+}
 
 AeroCoefficients B747Aero::coefficients(const AeroInput& in) const {
   const double ca = std::cos(in.alpha), sa = std::sin(in.alpha);
@@ -120,15 +152,10 @@ AeroCoefficients B747Aero::coefficients(const AeroInput& in) const {
   const double p_s = in.p_hat * ca + in.r_hat * sa;
   const double r_s = in.r_hat * ca - in.p_hat * sa;
 
-  const Blend b = blend(in.mach);
-  const auto& conds = p_.conditions;
-  Local l = evaluate(conds[static_cast<size_t>(b.lower)], in, p_s, r_s);
-  if (b.weight > 0.0) {
-    const Local h = evaluate(conds[static_cast<size_t>(b.lower + 1)], in, p_s, r_s);
-    const double w = b.weight, v = 1.0 - w;
-    l = {v * l.cl + w * h.cl, v * l.cd + w * h.cd,       v * l.cy + w * h.cy,
-         v * l.croll + w * h.croll, v * l.cm + w * h.cm, v * l.cn + w * h.cn};
-  }
+  const ConfigurationBlend k = configuration_blend(in.configuration, configuration_count());
+  const auto& ks = p_.configurations;
+  Local l = configuration_coefficients(ks[static_cast<size_t>(k.lower)], in, p_s, r_s);
+  if (k.weight > 0.0) l = mix(l, configuration_coefficients(ks[static_cast<size_t>(k.lower + 1)], in, p_s, r_s), k.weight);
 
   AeroCoefficients out;
   out.lift = l.cl;

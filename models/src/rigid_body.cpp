@@ -107,10 +107,16 @@ RhsStatus rigid_body_derivative(const Aircraft& ac, const Environment& env, doub
                                 std::span<const double> y, const ControlCommands& cmd,
                                 std::span<double> ydot, TruthSample* out) {
   const FixedCommands src(cmd);
-  if (!env.turbulence) return flight_derivative(make_flight_model(ac, env, src), t, t, y, ydot, out);
+  if (!env.turbulence) {
+    FlightModel m = make_flight_model(ac, env, src);
+    m.fixed_configuration = cmd.configuration;
+    return flight_derivative(m, t, t, y, ydot, out);
+  }
   Environment calm = env;
   calm.turbulence.reset();
-  return flight_derivative(make_flight_model(ac, calm, src), t, t, y, ydot, out);
+  FlightModel m = make_flight_model(ac, calm, src);
+  m.fixed_configuration = cmd.configuration;
+  return flight_derivative(m, t, t, y, ydot, out);
 }
 
 RhsStatus flight_derivative(const FlightModel& model, double t, double segment_hint,
@@ -175,6 +181,7 @@ RhsStatus flight_derivative(const FlightModel& model, double t, double segment_h
   ain.q_hat = w_rel.y() * ref.chord_m / (2.0 * V);
   ain.r_hat = w_rel.z() * ref.span_m / (2.0 * V);
   ain.surfaces = surf;
+  ain.configuration = model.configuration_at(t);
   const AeroCoefficients c = aero.coefficients(ain);
 
   const double rho_aero = ref.fixed_density_kgpm3 ? *ref.fixed_density_kgpm3 : air.rho_kgpm3;
@@ -294,6 +301,7 @@ RhsStatus flight_derivative(const FlightModel& model, double t, double segment_h
     for (int i = 0; i < kMaxEngineCount; ++i) s.thrust_N[i] = i < ac.engine_count() ? thrust[i] : 0.0;
     s.lift_coefficient = c.lift;
     s.drag_coefficient = c.drag;
+    s.configuration = ain.configuration;
   }
 
   // The commands act on the effectors only: everything above follows from the state.

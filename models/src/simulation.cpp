@@ -18,9 +18,11 @@ constexpr double kMaxRate_hz = 10000.0;
 
 class FlightSystem final : public OdeSystem {
  public:
-  explicit FlightSystem(const SimulationSetup& s)
+  FlightSystem(const SimulationSetup& s, const ConfigurationSchedule& configuration)
       : model_(make_flight_model(*s.aircraft, s.environment, *s.commands)),
-        scratch_(static_cast<size_t>(model_.layout.size())) {}
+        scratch_(static_cast<size_t>(model_.layout.size())) {
+    model_.configuration = &configuration;  // this run's copy, whose lever moves
+  }
   int size() const override { return model_.layout.size(); }
   RhsResult rhs(double t, std::span<const double> y, std::span<double> ydot) override {
     status_ = flight_derivative(model_, t, hint_, y, ydot, nullptr);
@@ -44,6 +46,12 @@ class FlightSystem final : public OdeSystem {
 };
 
 }  // namespace
+
+FlightModel make_flight_model(const SimulationSetup& s) {
+  FlightModel m = make_flight_model(*s.aircraft, s.environment, *s.commands);
+  m.configuration = &s.configuration;
+  return m;
+}
 
 std::vector<double> typical_state_magnitudes(const Aircraft& ac, const Environment& env,
                                              const CommandSource& src) {
@@ -75,7 +83,9 @@ std::optional<SimError> simulate(const SimulationSetup& s, const TruthSink& sink
     return SimError{0.0, fmt::format("duration must lie in (0, {:g}] s and rate in (0, {:g}] Hz",
                                      kMaxDuration_s, kMaxRate_hz)};
   if (!s.environment.is_valid(&why)) return SimError{0.0, "environment: " + why};
-  FlightSystem sys(s);
+  // This run's lever: the changes fire at the samples where their triggers hold.
+  ConfigurationSchedule configuration = s.configuration;
+  FlightSystem sys(s, configuration);
   if (static_cast<int>(s.initial_state.size()) != sys.size())
     return SimError{0.0, fmt::format("initial state has {} values, expected {}",
                                      s.initial_state.size(), sys.size())};
@@ -132,6 +142,8 @@ std::optional<SimError> simulate(const SimulationSetup& s, const TruthSink& sink
     }
     ++k;
     if (!sink(sample)) return false;
+    // A lever move starts the flaps from here: the solver restarts on the new input.
+    if (configuration.update(t, sample.cas_mps)) solver->reinit(t, y);
     return true;
   };
 

@@ -25,6 +25,7 @@ struct Problem {
   double heading;
   double turn_rate;
   bool turn;
+  double configuration;
 };
 
 struct Point {
@@ -39,6 +40,7 @@ Point evaluate(const Problem& pb, const Eigen::VectorXd& z) {
   const double alpha = z[0], beta = z[1], theta = z[2];
   const double phi = pb.turn ? z[7] : 0.0;
   pt.cmd.surfaces = {z[3], z[4], z[5]};
+  pt.cmd.configuration = pb.configuration;
   for (int e = 0; e < pb.relaxed.engine_count(); ++e) pt.cmd.throttle[e] = z[6];
   const Vec3 v_air(pb.tas * std::cos(alpha) * std::cos(beta), pb.tas * std::sin(beta),
                    pb.tas * std::sin(alpha) * std::cos(beta));
@@ -101,6 +103,10 @@ TrimResult trim(const Aircraft& aircraft, const Environment& env, const TrimRequ
   for (const double v : {rq.altitude_m, rq.gamma_rad, rq.heading_rad, rq.turn_rate_radps,
                          rq.tas_mps.value_or(0.0), rq.mach.value_or(0.0)})
     if (!std::isfinite(v)) throw TrimError("trim request values must be finite");
+  const int configurations = aircraft.aero().configuration_count();
+  if (!(rq.configuration >= 0.0 && rq.configuration <= configurations - 1))
+    throw TrimError(fmt::format("configuration {:g} is not one of the aircraft's {} (0 to {})", rq.configuration,
+                                configurations, configurations - 1));
   AirState air;
   if (!atmosphere(rq.altitude_m, env.atmosphere_at(rq.altitude_m), air))
     throw TrimError(fmt::format("altitude {:.0f} m is outside the atmosphere model ({:.0f} to {:.0f} m)",
@@ -117,7 +123,7 @@ TrimResult trim(const Aircraft& aircraft, const Environment& env, const TrimRequ
   // fixed-command form does that).
   const bool turn = rq.turn_rate_radps != 0.0;
   const Problem pb{relaxed, env, tas, rq.altitude_m, rq.gamma_rad, rq.heading_rad,
-                   rq.turn_rate_radps, turn};
+                   rq.turn_rate_radps, turn, rq.configuration};
   const int n = turn ? kTurnUnknowns : kLevelUnknowns;
 
   const AeroReference& ref = aircraft.aero().reference();

@@ -15,6 +15,9 @@
 #  - Atmosphere: a cold day, dISA -20 K, z_C 300 m, constant (the varying profile is the
 #    successive-fault flight's, alcalay-climb-cruise.yaml).
 aircraft: ../aircraft/b747.yaml
+# The crew's configuration at each flight point's speed (b747.yaml min_cas_kt): flaps 20 below
+# 230 kt CAS, clean above.
+configuration: {initial: by_speed}
 initial: {altitude_ft: 20000, mach: 0.6, heading_deg: 80, trim: level}
 air:
   delta_isa_K: -20

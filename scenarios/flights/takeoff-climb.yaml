@@ -32,6 +32,13 @@ air:
     - {altitude_m: 10500, wind_ned_mps: [3, 13, 0]}
   turbulence: {model: dryden, intensity: moderate, seed: 3}
 aircraft: ../aircraft/b747.yaml
+# Lift-off with flaps 20, the gear already up; the crew retracts the flaps as the climb
+# accelerates through 230 kt CAS, toward the 250 kt below 10 000 ft (the clean model's minimum
+# speed is near 200 kt CAS at this mass).
+configuration:
+  initial: flaps_20
+  changes:
+    - {cas_above_kt: 230, setting: clean}
 # Heading 080: Iqaluit toward Toulouse.
 initial: {altitude_ft: 35, tas_mps: 72.5, gamma_deg: 9, heading_deg: 80, trim: level}
 duration_s: 1500

@@ -182,6 +182,16 @@ const std::vector<BadFileCase>& bad_files() {
        ":18:10: aerodynamics.model: expected one of rcam, b747, found 'dhc2'"},
       {"aircraft_missing_rudder.yaml", Kind::aircraft,
        ":9:3: actuators: missing key 'rudder' (expected a mapping)"},
+      // The flap lever.
+      {"configuration_unknown_setting.yaml", Kind::flight,
+       ":5:26: configuration.initial: expected one of clean, flaps_20, landing, by_speed, found 'flaps_30'"},
+      {"configuration_two_triggers.yaml", Kind::flight,
+       ":8:32: configuration.changes[0].cas_above_kt: give only one of at_s, cas_above_kt, cas_below_kt, found "
+       "at_s, cas_above_kt"},
+      {"configuration_too_slow_clean.yaml", Kind::flight,
+       ":3:10: initial: cannot be trimmed: too slow: steady flight at 100.32 m/s needs alpha = 28.49 deg "
+       "(CL = 1.043), beyond the model's stall limit 19.56 deg (configuration 'clean'; the flap lever, "
+       "configuration: {initial: NAME | by_speed}, selects another)"},
       // The autopilot and its manoeuvres.
       {"autopilot_key_typo.yaml", Kind::flight,
        ":5:34: autopilot.heading_hld: unknown key 'heading_hld'; did you mean 'heading_hold'?"},

@@ -244,6 +244,7 @@ void expect_same_truth(const TruthSample& a, const TruthSample& b) {
   EXPECT_EQ(a.engine_count, b.engine_count);
   same("lift_coefficient", a.lift_coefficient, b.lift_coefficient);
   same("drag_coefficient", a.drag_coefficient, b.drag_coefficient);
+  same("configuration", a.configuration, b.configuration);
   // Every double of the struct was compared: a field added to TruthSample needs its column (and a
   // line above).
   const size_t doubles = (sizeof(TruthSample) - sizeof(int)) / sizeof(double);

@@ -62,6 +62,7 @@ TEST_F(FramesCli, WritesTheIssuesColumnsOneRowPerTick) {
   expected.insert(expected.end(), kSignals.begin(), kSignals.end());
   for (const auto& s : kSignals) expected.push_back("valid_" + s);
   for (const auto& s : kSignals) expected.push_back("fresh_" + s);
+  expected.push_back("configuration");  // the flaps' position: RCAM's one configuration, 0
   EXPECT_EQ(csv.header, expected);
   int alpha_fresh = 0, tt_fresh = 0;
   for (size_t k = 0; k < rows.size(); ++k) {
@@ -69,6 +70,7 @@ TEST_F(FramesCli, WritesTheIssuesColumnsOneRowPerTick) {
     EXPECT_NEAR(std::stod(rows[k][0]), k * 0.01, 1e-12);
     for (size_t i = 1; i <= kSignals.size(); ++i) EXPECT_TRUE(std::isfinite(std::stod(rows[k][i]))) << expected[i];
     for (size_t i = 0; i < kSignals.size(); ++i) EXPECT_EQ(rows[k][1 + kSignals.size() + i], "1") << expected[i];
+    EXPECT_EQ(rows[k].back(), "0");
     alpha_fresh += rows[k][1 + 2 * kSignals.size()] == "1";     // fresh_alpha_1
     tt_fresh += rows[k][1 + 2 * kSignals.size() + 12] == "1";   // fresh_tt_1
   }

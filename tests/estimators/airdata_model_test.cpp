@@ -154,41 +154,53 @@ TEST(AirdataLiftModel, ReproducesTheNominalAerodynamicModel) {
   const AircraftParams params = load_aircraft_file(test::source_path("scenarios/aircraft/b747.yaml"));
   const Aircraft aircraft(params);
   const AirdataLiftModel& lift = b747_lift();
-  auto model = [&](double a, double m, double qh) {
+  ASSERT_EQ(lift.configuration_count(), 3);
+  auto model = [&](double a, double m, double qh, double k) {
     AeroInput in;
     in.alpha = a;
     in.mach = m;
     in.q_hat = qh;
+    in.configuration = k;
     return aircraft.aero().coefficients(in).lift;
   };
   double worst = 0.0;
-  for (double m = 0.15; m <= 0.9; m += 0.0137) {
-    for (double a_deg = -4.0; a_deg <= 18.0; a_deg += 0.37) {
-      const double a = a_deg * kDegToRad;
-      worst = std::max(worst, std::abs(lift.lift(a, m, 0.0).cl - model(a, m, 0.0)));
-      const LiftCoefficient c = lift.lift(a, m, 0.002);
-      EXPECT_NEAR(c.cl, model(a, m, 0.002), 3e-3);
-      const double ea = 1e-6, em = 1e-7, eq = 1e-4;
-      EXPECT_NEAR(c.dcl_dalpha, (lift.lift(a + ea, m, 0.002).cl - lift.lift(a - ea, m, 0.002).cl) / (2 * ea), 1e-5);
-      EXPECT_NEAR(c.dcl_dmach, (lift.lift(a, m + em, 0.002).cl - lift.lift(a, m - em, 0.002).cl) / (2 * em), 1e-5);
-      EXPECT_NEAR(c.dcl_dqhat, (lift.lift(a, m, 0.002 + eq).cl - lift.lift(a, m, 0.002 - eq).cl) / (2 * eq), 1e-6);
+  for (double k : {0.0, 0.37, 1.0, 1.5, 2.0}) {
+    SCOPED_TRACE(k);
+    for (double m = 0.15; m <= 0.9; m += 0.0137) {
+      for (double a_deg = -4.0; a_deg <= 18.0; a_deg += 0.37) {
+        const double a = a_deg * kDegToRad;
+        worst = std::max(worst, std::abs(lift.lift(a, m, 0.0, k).cl - model(a, m, 0.0, k)));
+        const LiftCoefficient c = lift.lift(a, m, 0.002, k);
+        EXPECT_NEAR(c.cl, model(a, m, 0.002, k), 3e-3);
+        const double ea = 1e-6, em = 1e-7, eq = 1e-4;
+        EXPECT_NEAR(c.dcl_dalpha, (lift.lift(a + ea, m, 0.002, k).cl - lift.lift(a - ea, m, 0.002, k).cl) / (2 * ea),
+                    1e-5);
+        EXPECT_NEAR(c.dcl_dmach, (lift.lift(a, m + em, 0.002, k).cl - lift.lift(a, m - em, 0.002, k).cl) / (2 * em),
+                    1e-5);
+        EXPECT_NEAR(c.dcl_dqhat, (lift.lift(a, m, 0.002 + eq, k).cl - lift.lift(a, m, 0.002 - eq, k).cl) / (2 * eq),
+                    1e-6);
+      }
     }
   }
   EXPECT_LT(worst, 2e-3);  // linear in Mach over 0.01 across the smoothstep blends
-  // At the nodes: the model itself.
-  for (double m : {0.25, 0.5, 0.8}) {
-    for (double a_deg : {-2.0, 3.0, 9.0, 15.0}) {
-      EXPECT_NEAR(lift.lift(a_deg * kDegToRad, m, 0.0).cl, model(a_deg * kDegToRad, m, 0.0), 1e-12);
-    }
-  }
-  // The configuration from the zero-lift angle: the B747's flaps-20 data below M 0.25, clean at
-  // and above its M 0.65 condition; RCAM (an approach configuration) high-lift throughout.
-  // At the Mach node 0.24 below FC 2 (M 0.249), whose Mach term extrapolates: CL_M = -0.81.
-  EXPECT_NEAR(lift.zero_lift_alpha(0.24) * kRadToDeg, 5.70 - (1.11 - 0.81 * (0.24 - 0.249)) / 5.70 * kRadToDeg, 1e-6);
-  EXPECT_EQ(lift.configuration(0.2), 1);
-  EXPECT_EQ(lift.configuration(0.65), 0);
-  EXPECT_EQ(lift.configuration(0.85), 0);
-  EXPECT_EQ(rcam_lift().configuration(0.2), 1);
+  // At the nodes: the model itself, in every configuration and between two (the model's blend).
+  for (double k : {0.0, 0.5, 1.0, 1.25, 2.0})
+    for (double m : {0.25, 0.5, 0.8})
+      for (double a_deg : {-2.0, 3.0, 9.0, 15.0})
+        EXPECT_NEAR(lift.lift(a_deg * kDegToRad, m, 0.0, k).cl, model(a_deg * kDegToRad, m, 0.0, k), 1e-12);
+  // The class from the zero-lift angle at M 0.25: flaps 20 and flaps 30 high lift, clean not, at
+  // any Mach (the configuration, not the Mach, decides); moving flaps the higher of the two;
+  // RCAM (an approach configuration) high-lift. At the Mach node 0.24 below FC 2 (M 0.249), whose
+  // Mach term extrapolates: CL_M = -0.81.
+  EXPECT_NEAR(lift.zero_lift_alpha(0.24, 1.0) * kRadToDeg, 5.70 - (1.11 - 0.81 * (0.24 - 0.249)) / 5.70 * kRadToDeg,
+              1e-6);
+  EXPECT_NEAR(lift.zero_lift_alpha(0.25, 0.0) * kRadToDeg, -1.7, 0.1);
+  EXPECT_NEAR(lift.zero_lift_alpha(0.25, 2.0) * kRadToDeg, -8.7, 0.1);
+  EXPECT_EQ(lift.high_lift_class(0.0), 0);
+  EXPECT_EQ(lift.high_lift_class(0.3), 1);
+  EXPECT_EQ(lift.high_lift_class(1.0), 1);
+  EXPECT_EQ(lift.high_lift_class(2.0), 1);
+  EXPECT_EQ(rcam_lift().high_lift_class(0.0), 1);
   // The nominal aircraft's constants.
   EXPECT_EQ(lift.mass_kg(), params.mass_kg);
   EXPECT_NEAR(lift.wing_area_m2(), 510.967, 1e-9);

@@ -38,6 +38,7 @@ AirdataTrustedInputs true_inputs(const TruthSample& s, double g) {
   z.omega_body = s.omega_body;
   z.n_x = s.f_cg_body.x() / g;
   z.z_g_m = s.altitude_m;
+  z.configuration = s.configuration;
   return z;
 }
 
@@ -49,7 +50,7 @@ double true_b_cl(const PreparedFlight& f, const TruthSample& s, const AirdataLif
   for (int i = 0; i < s.engine_count; ++i) t_lift += s.thrust_N[i] * f.aircraft->engine(i).thrust_axis_body.dot(e_lift);
   const double q_hat = s.omega_body.y() * lift.chord_m() / (2.0 * s.tas_mps);
   return s.lift_coefficient + t_lift / (s.dynamic_pressure_Pa * lift.wing_area_m2()) -
-         lift.lift(s.alpha, s.mach, q_hat).cl;
+         lift.lift(s.alpha, s.mach, q_hat, s.configuration).cl;
 }
 
 TEST(AirdataTruth, ObservationsAreTheTruthsAirData) {

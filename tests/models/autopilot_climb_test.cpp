@@ -9,6 +9,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include "fdi/models/air_data.hpp"
+#include "fdi/models/atmosphere.hpp"
 #include "fdi/models/autopilot.hpp"
 #include "fdi/models/constants.hpp"
 #include "fdi/models/rigid_body.hpp"
@@ -30,7 +32,7 @@ const Autopilot& autopilot_of(const PreparedFlight& f) { return dynamic_cast<con
 
 TEST(ScheduledClimb, EngagedAtTheLiftOffTrimIsAnEquilibrium) {
   const PreparedFlight f = prepare_flight(calm_takeoff_climb());
-  const FlightModel model = make_flight_model(*f.aircraft, f.setup.environment, *f.setup.commands);
+  const FlightModel model = make_flight_model(f.setup);
   std::vector<double> ydot(f.setup.initial_state.size());
   TruthSample s;
   ASSERT_EQ(flight_derivative(model, 0.0, 0.0, f.setup.initial_state, ydot, &s), RhsStatus::ok);
@@ -88,12 +90,14 @@ TEST(ScheduledClimb, FliesTheScheduleThenLevelsOffWithTheAutothrottleOnTheMach) 
   }
   double h_max = -1e300;
   for (const TruthSample& s : tr.samples) h_max = std::max(h_max, s.altitude_m - target);
-  // Measured: 159.63-159.99, 249.65-250.54, 299.33-300.25 kt (the wind's shear changes at the
-  // rows of its table, which the integral takes up), Mach 0.7999-0.8002.
+  // Measured: 159.63-159.99, 248.64-252.91, 299.33-300.25 kt (the wind's shear changes at the
+  // rows of its table, which the integral takes up; the 250 kt window begins 400 ft above the
+  // flaps' retraction at 230 kt, whose lift and drag change the speed-on-pitch loop takes up over
+  // about two minutes), Mach 0.7999-0.8002.
   EXPECT_GT(v2.lo, 159.0);
   EXPECT_LT(v2.hi, 160.5);
-  EXPECT_GT(cas250.lo, 249.0);
-  EXPECT_LT(cas250.hi, 251.0);
+  EXPECT_GT(cas250.lo, 248.0);
+  EXPECT_LT(cas250.hi, 253.5);
   EXPECT_GT(cas300.lo, 299.0);
   EXPECT_LT(cas300.hi, 301.0);
   EXPECT_GT(mach_top.lo, 0.798);
@@ -137,14 +141,21 @@ TEST(ScheduledClimb, OnAPathAngleTheAutothrottleFliesTheSchedule) {
 
 TEST(ScheduledClimb, TheGainScheduleFollowsTheAircraftFromFlapsToCruise) {
   const PreparedFlight f = prepare_flight(calm_takeoff_climb());
-  const EffectivenessSchedule& g = autopilot_of(f).effectiveness_schedule();
-  ASSERT_GE(g.size(), 10u);
-  EXPECT_NEAR(g.mach(0), f.trim.truth.mach, 1e-12);
-  EXPECT_NEAR(g.mach(g.size() - 1), 0.80, 0.01);
+  // Lift-off with flaps 20 (the trim's configuration), retracted at 230 kt: a schedule in each.
+  const EffectivenessSchedule& flaps = autopilot_of(f).effectiveness_schedule();
+  const EffectivenessSchedule& clean = autopilot_of(f).effectiveness_schedule(0);
+  EXPECT_EQ(&flaps, &autopilot_of(f).effectiveness_schedule(1));
+  EXPECT_NEAR(flaps.mach(0), f.trim.truth.mach, 1e-12);
+  // Flaps 20 trims from the lift-off to beyond the retraction speed (M 0.37 at 230 kt, 3 000 ft);
+  // clean from below it to the cruise.
+  EXPECT_GT(flaps.mach(flaps.size() - 1), 0.40);
+  ASSERT_GE(clean.size(), 10u);
+  EXPECT_LT(clean.mach(0), 0.37);
+  EXPECT_NEAR(clean.mach(clean.size() - 1), 0.80, 0.01);
   // CR-2144's aileron roll power Cl_da: 0.0461 with flaps 20 (FC 2), 0.01368 clean at M 0.8
   // (FC 9), 0.30 of it; the law's roll per aileron, per dynamic pressure, follows (through the
   // inertias, the same at both).
-  const double ratio = g.at(0.80).lateral(0, 0) / g.at(g.mach(0)).lateral(0, 0);
+  const double ratio = clean.at(0.80).lateral(0, 0) / flaps.at(flaps.mach(0)).lateral(0, 0);
   EXPECT_NEAR(ratio, 0.01368 / 0.0461, 0.03);
 }
 
@@ -184,8 +195,18 @@ TEST(ScheduledClimb, PointsWithoutLevelFlightAreListedAndAScheduleWithoutAnyIsRe
   const TrimResult tr = trim(ac, spec.environment, spec.initial);
   Climb c = std::get<Climb>(spec.manoeuvres[0]);
   {
-    const Autopilot shipped(ac, spec.environment, tr, *spec.autopilot, {c});
-    EXPECT_TRUE(shipped.skipped_schedule_points().empty());
+    // The shipped flight retracts the flaps at 230 kt: the schedule skips clean points only below
+    // that speed (the clean 747 cannot fly the lift-off's 160 kt) and flaps-20 points only above
+    // it (flaps 20 lack the thrust for the cruise), never where the flight flies the configuration.
+    const Autopilot shipped(ac, spec.environment, tr, *spec.autopilot, {c}, {}, spec.configuration);
+    ASSERT_FALSE(shipped.skipped_schedule_points().empty());
+    for (const auto& p : shipped.skipped_schedule_points()) {
+      AirState air;
+      ASSERT_TRUE(atmosphere(p.altitude_m, spec.environment.atmosphere_at(p.altitude_m), air));
+      const double cas_kt = cas_from_mach(p.mach, air.p_Pa) / kt;
+      if (p.configuration == 0) EXPECT_LT(cas_kt, 230.0) << p.reason;
+      else EXPECT_GT(cas_kt, 230.0) << p.reason;
+    }
   }
   c.speeds->cas = {{160.0 * kt, 5000.0 * ft}, {100.0 * kt}};
   c.speeds->mach.reset();

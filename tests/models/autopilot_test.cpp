@@ -33,7 +33,7 @@ const Autopilot& autopilot_of(const PreparedFlight& f) {
 
 TEST(Autopilot, EngagedAtTheTrimIsAnEquilibrium) {
   const PreparedFlight f = approach_with_autopilot(true);
-  const FlightModel model = make_flight_model(*f.aircraft, f.setup.environment, *f.setup.commands);
+  const FlightModel model = make_flight_model(f.setup);
   ASSERT_EQ(static_cast<int>(f.setup.initial_state.size()), model.layout.size());
   ASSERT_EQ(model.layout.command_states, autopilot_state::kCount);
   std::vector<double> ydot(f.setup.initial_state.size());
@@ -61,7 +61,7 @@ TEST(Autopilot, EngagedAtTheTrimIsAnEquilibrium) {
 // north and east positions left out: nothing depends on them).
 TEST(Autopilot, ClosedLoopIsStableAndWellDampedAtTheTrim) {
   const PreparedFlight f = approach_with_autopilot(false);
-  const FlightModel model = make_flight_model(*f.aircraft, f.setup.environment, *f.setup.commands);
+  const FlightModel model = make_flight_model(f.setup);
   const std::vector<double>& y0 = f.setup.initial_state;
   const int n = static_cast<int>(y0.size()), k = n - 2;
   Eigen::MatrixXd jac(k, k);
@@ -151,7 +151,7 @@ TEST(Autopilot, OpenLoopInputsAddToItsCommands) {
   const PreparedFlight with = prepare_flight(spec);
   spec.inputs.clear();
   const PreparedFlight without = prepare_flight(spec);
-  const FlightModel model = make_flight_model(*with.aircraft, with.setup.environment, *with.setup.commands);
+  const FlightModel model = make_flight_model(with.setup);
   std::vector<double> ydot(with.setup.initial_state.size());
   TruthSample s;
   ASSERT_EQ(flight_derivative(model, 0.0, 0.0, with.setup.initial_state, ydot, &s), RhsStatus::ok);

@@ -29,29 +29,37 @@ struct Published {
   const char* name;
   double altitude_m, mach;
   bool approach_mass;      // CR-2144 Table IX-3 FC 1-2 mass and inertia instead of FC 3-10
+  int configuration;       // of b747.yaml: 0 clean, 1 flaps 20, 2 flaps 30 gear down
   double alpha_deg, cl;    // trim (gamma = 0, so theta = alpha)
+  // How far the trim may differ (B747Trim below says why), in alpha (deg), in CL (relative) and
+  // the elevator's reach (deg).
+  double alpha_tol_deg, cl_tol, elevator_max_deg;
   // CR-2144 Table IX-5 (elevator transfer-function denominators) and IX-9 (aileron), via the
   // T2 transcription (FC 9 also via T1): data doc sect. 4.
   double sp_wn, sp_zeta, ph_wn, ph_zeta, dr_wn, dr_zeta, roll_inv_t, spiral_inv_t;
 };
 
-// CL: FC 2 Table IX-2 (Caughey the same), FC 6 Roskam CL1, FC 9 Caughey Table 5.3 (W/q S from
+// CL: FC 1 Table IX-1, FC 2 Table IX-2 (Caughey the same), FC 6 Roskam CL1, FC 9 Caughey Table 5.3 (W/q S from
 // Table IX-3 is 0.654), FC 10 Roskam (Caughey 0.521). Altitudes 0, 20 000 and 40 000 ft.
 const Published kConditions[] = {
-    {"FC 2 power approach", 0.0, 0.249, true, 5.70, 1.11,  //
+    // FC 1: the phugoid damping is the eigenvalue of CR-2144's own derivative tables, 0.0387 (data
+    // doc sect. 4, cross-check 1), which the model is built from; the printed factor is 0.0417.
+    {"FC 1 landing", 0.0, 0.198, true, 2, 8.5, 1.76, 0.7, 0.03, 3.5,  //
+     0.771, 0.616, 0.152, 0.0387, 0.735, 0.0878, 1.11, 0.0427},
+    {"FC 2 power approach", 0.0, 0.249, true, 1, 5.70, 1.11, 0.5, 0.02, 1.5,  //
      0.910, 0.629, 0.127, 0.0228, 0.746, 0.107, 1.23, 0.0465},
-    {"FC 6 cruise low", 6096.0, 0.65, false, 2.5, 0.40,  //
+    {"FC 6 cruise low", 6096.0, 0.65, false, 0, 2.5, 0.40, 0.5, 0.02, 1.5,  //
      1.26, 0.473, 0.0653, 0.0264, 1.07, 0.0823, 0.913, 0.0108},
-    {"FC 9 cruise", 12192.0, 0.80, false, 4.60, 0.660,  //
+    {"FC 9 cruise", 12192.0, 0.80, false, 0, 4.60, 0.660, 0.5, 0.02, 1.5,  //
      0.964, 0.387, 0.0673, 0.0489, 0.947, 0.0349, 0.562, 0.00730},
-    {"FC 10 cruise high", 12192.0, 0.90, false, 2.4, 0.52,  //
+    {"FC 10 cruise high", 12192.0, 0.90, false, 0, 2.4, 0.52, 0.5, 0.02, 1.5,  //
      1.35, 0.351, 0.0311, 0.304, 1.02, 0.0929, 0.478, -0.00777},
 };
 
 Aircraft aircraft_for(const Published& c) {
   AircraftParams p = b747_params();
   if (c.approach_mass) {
-    // CR-2144 Table IX-3 FC 2: W 564 032 lb; Ix 14.2, Iy 32.3, Iz 45.4 x 10^6, Ixz 870 050 slug ft^2.
+    // CR-2144 Table IX-3 FC 1 and 2: W 564 032 lb; Ix 14.2, Iy 32.3, Iz 45.4 x 10^6, Ixz 870 050 slug ft^2.
     p.mass_kg = 255840.6;
     p.ixx_kgm2 = 19252615;
     p.iyy_kgm2 = 43792920;
@@ -65,7 +73,20 @@ TrimResult trim_at(const Aircraft& ac, const Published& c) {
   TrimRequest rq;
   rq.altitude_m = c.altitude_m;
   rq.mach = c.mach;
+  rq.configuration = c.configuration;
   return trim(ac, Environment{}, rq);
+}
+
+// Every tabulated condition with its configuration.
+struct Tabulated {
+  int configuration;
+  const B747FlightCondition* c;
+};
+std::vector<Tabulated> tabulated(const B747AeroParams& a) {
+  std::vector<Tabulated> out;
+  for (size_t k = 0; k < a.configurations.size(); ++k)
+    for (const auto& c : a.configurations[k].conditions) out.push_back({static_cast<int>(k), &c});
+  return out;
 }
 
 TEST(B747File, LoadsWithItsValues) {
@@ -84,10 +105,23 @@ TEST(B747File, LoadsWithItsValues) {
   }
   EXPECT_DOUBLE_EQ(a.aileron.max_rad, 40.0 * kDegToRad);
   const B747AeroParams& aero = aero_of(a);
-  ASSERT_EQ(aero.conditions.size(), 4u);
-  const double machs[] = {0.249, 0.65, 0.80, 0.90};
-  for (size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(aero.conditions[i].mach, machs[i]);
-  const B747FlightCondition& fc9 = aero.conditions[2];
+  ASSERT_EQ(aero.configurations.size(), 3u);
+  EXPECT_EQ(aero.configurations[0].name, "clean");
+  EXPECT_EQ(aero.configurations[1].name, "flaps_20");
+  EXPECT_EQ(aero.configurations[2].name, "landing");
+  EXPECT_DOUBLE_EQ(aero.configuration_travel_s, 20.0);
+  const auto& clean = aero.configurations[0].conditions;
+  ASSERT_EQ(clean.size(), 3u);
+  const double machs[] = {0.65, 0.80, 0.90};
+  for (size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(clean[i].mach, machs[i]);
+  ASSERT_EQ(aero.configurations[1].conditions.size(), 1u);
+  EXPECT_DOUBLE_EQ(aero.configurations[1].conditions[0].mach, 0.249);
+  ASSERT_EQ(aero.configurations[2].conditions.size(), 1u);
+  const B747FlightCondition& fc1 = aero.configurations[2].conditions[0];
+  EXPECT_DOUBLE_EQ(fc1.mach, 0.198);
+  EXPECT_DOUBLE_EQ(fc1.cl_trim, 1.76);
+  EXPECT_DOUBLE_EQ(fc1.croll_aileron, -0.0530);  // Etkin's sign
+  const B747FlightCondition& fc9 = clean[1];
   EXPECT_EQ(fc9.name, "cruise (CR-2144 FC 9)");
   EXPECT_DOUBLE_EQ(fc9.alpha_trim_rad, 4.60 * kDegToRad);
   EXPECT_DOUBLE_EQ(fc9.cm_alphadot, -6.314);
@@ -101,18 +135,21 @@ TEST(B747File, LoadsWithItsValues) {
 // Acceptance of the model: trim attitude within 0.5 deg and CL within 2 % at each tabulated
 // condition. The differences that remain come from ISA density (CR-2144's q-bar at 40 000 ft
 // implies 1 % denser air), the thrust's share of the lift, and the elevator that balances the
-// thrust moment.
+// thrust moment. At FC 1 (flaps 30, gear down, CD 0.263) the thrust is 1.6 times FC 2's: its
+// component across the path carries 2.8 % of the weight (the lift 2.3 % below W / q S, alpha
+// 0.6 deg lower) and its moment below the CG takes 3 deg of elevator, hence its wider bounds.
 TEST(B747Trim, ReproducesTheTabulatedTrimAtEachCondition) {
   for (const Published& c : kConditions) {
     SCOPED_TRACE(c.name);
     const Aircraft ac = aircraft_for(c);
     const TrimResult r = trim_at(ac, c);
     EXPECT_LE(r.residual, 1e-8);
-    EXPECT_NEAR(r.alpha * kRadToDeg, c.alpha_deg, 0.5);
-    EXPECT_NEAR(r.theta * kRadToDeg, c.alpha_deg, 0.5);
-    EXPECT_LT(rel(r.truth.lift_coefficient, c.cl), 0.02);
-    // Trimmed with the stabiliser's trim setting: the elevator stays within a degree and a half.
-    EXPECT_LT(std::abs(r.commands.surfaces.elevator), 1.5 * kDegToRad);
+    EXPECT_NEAR(r.alpha * kRadToDeg, c.alpha_deg, c.alpha_tol_deg);
+    EXPECT_NEAR(r.theta * kRadToDeg, c.alpha_deg, c.alpha_tol_deg);
+    EXPECT_LT(rel(r.truth.lift_coefficient, c.cl), c.cl_tol);
+    // Trimmed with the stabiliser's trim setting: the elevator stays within a degree and a half
+    // (FC 1: three and a half).
+    EXPECT_LT(std::abs(r.commands.surfaces.elevator), c.elevator_max_deg * kDegToRad);
     EXPECT_NEAR(r.commands.surfaces.aileron, 0.0, 1e-9);
     EXPECT_NEAR(r.commands.surfaces.rudder, 0.0, 1e-9);
     EXPECT_LT(r.commands.throttle[0], 1.0);
@@ -140,7 +177,7 @@ TEST(B747Modes, MatchCr2144AtEachCondition) {
     EXPECT_LT(rel(-lat.roll->eigenvalue, c.roll_inv_t), 0.10);
     EXPECT_LT(rel(-lat.spiral->eigenvalue, c.spiral_inv_t), 0.10);  // FC 10: divergent in both
     EXPECT_LT(rel(lon.phugoid->omega_n_radps, c.ph_wn), 0.10);
-    EXPECT_LT(rel(lon.phugoid->zeta, c.ph_zeta), 0.15);
+    EXPECT_LT(rel(lon.phugoid->zeta, c.ph_zeta), 0.15) << lon.phugoid->zeta;
   }
 }
 
@@ -148,7 +185,7 @@ TEST(B747Modes, MatchCr2144AtEachCondition) {
 // ("Etkin and Reid page 166"), -0.37168 +- 0.88692 i and -3.2889e-3 +- 6.7202e-2 i; the lateral
 // ones computed in the data doc (sect. 4) from Etkin's data as transcribed in the MIT 16.333 code.
 TEST(B747Modes, MatchEtkinAtFc9) {
-  const Published& c = kConditions[2];
+  const Published& c = kConditions[3];
   const Aircraft ac = aircraft_for(c);
   const LinearModel lm = linearize(ac, Environment{}, trim_at(ac, c));
   const LongitudinalModes lon = longitudinal_modes(lm.longitudinal);
@@ -164,10 +201,11 @@ TEST(B747Modes, MatchEtkinAtFc9) {
   EXPECT_LT(rel(-lat.spiral->eigenvalue, 0.00726), 0.10);
 }
 
-AeroInput at(double alpha, double mach) {
+AeroInput at(double alpha, double mach, double configuration = 0.0) {
   AeroInput in;
   in.alpha = alpha;
   in.mach = mach;
+  in.configuration = configuration;
   in.tas = 200.0;
   return in;
 }
@@ -178,9 +216,11 @@ AeroInput at(double alpha, double mach) {
 TEST(B747Aero, ReturnsTheTabulatedValuesAndDerivativesAtEachCondition) {
   const AircraftParams p = b747_params();
   const B747Aero aero(aero_of(p));
-  for (const B747FlightCondition& c : aero_of(p).conditions) {
+  for (const Tabulated& t : tabulated(aero_of(p))) {
+    const B747FlightCondition& c = *t.c;
+    const double configuration = t.configuration;
     SCOPED_TRACE(c.name);
-    const AeroCoefficients k = aero.coefficients(at(c.alpha_trim_rad, c.mach));
+    const AeroCoefficients k = aero.coefficients(at(c.alpha_trim_rad, c.mach, configuration));
     EXPECT_NEAR(k.lift, c.cl_trim, 1e-12);
     EXPECT_NEAR(k.drag, c.cd_trim, 1e-12);
     EXPECT_NEAR(k.moment_body.y(), c.cm_trim, 1e-12);
@@ -188,12 +228,12 @@ TEST(B747Aero, ReturnsTheTabulatedValuesAndDerivativesAtEachCondition) {
     // difference of Mach; 1e-7 keeps it near 1e-6.
     const double h = 1e-6, hm = 1e-7;
     auto d_dmach = [&](auto f) {
-      return (f(aero.coefficients(at(c.alpha_trim_rad, c.mach + hm))) -
-              f(aero.coefficients(at(c.alpha_trim_rad, c.mach - hm)))) / (2 * hm);
+      return (f(aero.coefficients(at(c.alpha_trim_rad, c.mach + hm, configuration))) -
+              f(aero.coefficients(at(c.alpha_trim_rad, c.mach - hm, configuration)))) / (2 * hm);
     };
     auto d_dalpha = [&](auto f) {
-      return (f(aero.coefficients(at(c.alpha_trim_rad + h, c.mach))) -
-              f(aero.coefficients(at(c.alpha_trim_rad - h, c.mach)))) / (2 * h);
+      return (f(aero.coefficients(at(c.alpha_trim_rad + h, c.mach, configuration))) -
+              f(aero.coefficients(at(c.alpha_trim_rad - h, c.mach, configuration)))) / (2 * h);
     };
     const auto lift = [](const AeroCoefficients& x) { return x.lift; };
     const auto drag = [](const AeroCoefficients& x) { return x.drag; };
@@ -206,7 +246,7 @@ TEST(B747Aero, ReturnsTheTabulatedValuesAndDerivativesAtEachCondition) {
     EXPECT_NEAR(d_dmach(pitch), c.cm_mach, 1e-5);
     // Stability-axis moments at the trim alpha: a pure stability-axis yaw rate r_s, i.e. body rates
     // (p, r) = r_s (-sin alpha, cos alpha), gives Cl_r and Cn_r.
-    AeroInput in = at(c.alpha_trim_rad, c.mach);
+    AeroInput in = at(c.alpha_trim_rad, c.mach, configuration);
     in.p_hat = -0.01 * std::sin(c.alpha_trim_rad);
     in.r_hat = 0.01 * std::cos(c.alpha_trim_rad);
     const AeroCoefficients kr = aero.coefficients(in);
@@ -224,11 +264,13 @@ TEST(B747Aero, ReturnsTheTabulatedValuesAndDerivativesAtEachCondition) {
 TEST(B747Aero, EffectorSignsAreTheSimulatorsConvention) {
   const AircraftParams p = b747_params();
   const B747Aero aero(aero_of(p));
-  for (const B747FlightCondition& c : aero_of(p).conditions) {
+  for (const Tabulated& t : tabulated(aero_of(p))) {
+    const B747FlightCondition& c = *t.c;
+    const double configuration = t.configuration;
     SCOPED_TRACE(c.name);
-    const AeroCoefficients k0 = aero.coefficients(at(c.alpha_trim_rad, c.mach));
+    const AeroCoefficients k0 = aero.coefficients(at(c.alpha_trim_rad, c.mach, configuration));
     auto with = [&](SurfacePositions s) {
-      AeroInput in = at(c.alpha_trim_rad, c.mach);
+      AeroInput in = at(c.alpha_trim_rad, c.mach, configuration);
       in.surfaces = s;
       return aero.coefficients(in);
     };
@@ -239,7 +281,7 @@ TEST(B747Aero, EffectorSignsAreTheSimulatorsConvention) {
     EXPECT_LT(with({0, 0, d}).moment_body.z(), 0.0);
     EXPECT_GT(with({0, 0, d}).force_body.y(), 0.0);
     // Sideslip: weathercock stability and dihedral effect.
-    AeroInput in = at(c.alpha_trim_rad, c.mach);
+    AeroInput in = at(c.alpha_trim_rad, c.mach, configuration);
     in.beta = d;
     EXPECT_GT(aero.coefficients(in).moment_body.z(), 0.0);
     EXPECT_LT(aero.coefficients(in).moment_body.x(), 0.0);
@@ -249,9 +291,11 @@ TEST(B747Aero, EffectorSignsAreTheSimulatorsConvention) {
 TEST(B747Aero, LiftCurveIsC1AtTheBreakAndPeaksAtClMax) {
   const AircraftParams p = b747_params();
   const B747Aero aero(aero_of(p));
-  for (const B747FlightCondition& c : aero_of(p).conditions) {
+  for (const Tabulated& t : tabulated(aero_of(p))) {
+    const B747FlightCondition& c = *t.c;
+    const double configuration = t.configuration;
     SCOPED_TRACE(c.name);
-    auto cl = [&](double a) { return aero.coefficients(at(a, c.mach)).lift; };
+    auto cl = [&](double a) { return aero.coefficients(at(a, c.mach, configuration)).lift; };
     const double ab = c.alpha_break_rad, as = c.alpha_stall_rad(), e = 1e-7, h = 1e-5;
     EXPECT_GT(as, ab);
     // Continuous, and one slope on both sides of the break: CL_alpha.
@@ -268,60 +312,87 @@ TEST(B747Aero, LiftCurveIsC1AtTheBreakAndPeaksAtClMax) {
     for (double a = ab - 0.1; a < as + 0.2; a += 1e-4) peak = std::max(peak, cl(a));
     EXPECT_NEAR(peak, c.cl_max, 1e-12);
     // Past the break the drag keeps rising (separated flow), the lift does not.
-    const double cd_b = aero.coefficients(at(ab, c.mach)).drag;
-    EXPECT_GT(aero.coefficients(at(as + 0.1, c.mach)).drag, cd_b);
+    const double cd_b = aero.coefficients(at(ab, c.mach, configuration)).drag;
+    EXPECT_GT(aero.coefficients(at(as + 0.1, c.mach, configuration)).drag, cd_b);
   }
-  // Trim may use the lift curve up to the latest stall (the flaps-20 approach, 18.9 deg).
-  EXPECT_NEAR(aero.alpha_max() * kRadToDeg, 18.9, 0.05);
-  EXPECT_DOUBLE_EQ(aero.alpha_max(), aero_of(p).conditions[0].alpha_stall_rad());
+  // Trim may use the lift curve up to the latest stall (flaps 30, gear down: 19.6 deg).
+  EXPECT_NEAR(aero.alpha_max() * kRadToDeg, 19.6, 0.05);
+  EXPECT_DOUBLE_EQ(aero.alpha_max(), aero_of(p).configurations[2].conditions[0].alpha_stall_rad());
 }
 
-// Every coefficient is continuous in Mach, with a continuous slope, across the tabulated
-// conditions and at the ends of the schedule; between conditions it stays between the two local
-// models.
+// Forces, moments, lift and drag at a non-trivial state where every derivative contributes.
+Eigen::Matrix<double, 8, 1> coefficient_vector(const B747Aero& aero, double mach, double configuration) {
+  AeroInput in = at(4.0 * kDegToRad, mach, configuration);
+  in.beta = 0.02;
+  in.p_hat = 0.003;
+  in.q_hat = 0.002;
+  in.r_hat = -0.002;
+  in.surfaces = {0.02, -0.05, 0.03};
+  const AeroCoefficients k = aero.coefficients(in);
+  Eigen::Matrix<double, 8, 1> v;
+  v.head<3>() = k.force_body;
+  v.segment<3>(3) = k.moment_body;
+  v[6] = k.lift;
+  v[7] = k.drag;
+  return v;
+}
+
+// Every coefficient of a configuration is continuous in Mach, with a continuous slope, across its
+// tabulated conditions and at the ends of its schedule.
 TEST(B747Aero, MachScheduleIsContinuous) {
   const AircraftParams p = b747_params();
   const B747Aero aero(aero_of(p));
-  // A non-trivial state: every derivative contributes.
-  auto eval = [&](double mach) {
-    AeroInput in = at(4.0 * kDegToRad, mach);
-    in.beta = 0.02;
-    in.p_hat = 0.003;
-    in.q_hat = 0.002;
-    in.r_hat = -0.002;
-    in.surfaces = {0.02, -0.05, 0.03};
-    const AeroCoefficients k = aero.coefficients(in);
-    Eigen::Matrix<double, 8, 1> v = Eigen::Matrix<double, 8, 1>::Zero();
-    v.head<3>() = k.force_body;
-    v.segment<3>(3) = k.moment_body;
-    v[6] = k.lift;
-    v[7] = k.drag;
-    return v;
-  };
-  std::vector<double> machs = {0.2};
-  for (const auto& c : aero_of(p).conditions) machs.push_back(c.mach);
-  machs.push_back(0.95);
-  const double e = 1e-9, h = 1e-5;
-  for (double m : machs) {
-    SCOPED_TRACE(m);
-    EXPECT_LT((eval(m + e) - eval(m - e)).lpNorm<Eigen::Infinity>(), 1e-7);
-    // Left and right slopes agree (to the O(h) of one-sided differences).
-    const Eigen::Matrix<double, 8, 1> left = (eval(m) - eval(m - h)) / h;
-    const Eigen::Matrix<double, 8, 1> right = (eval(m + h) - eval(m)) / h;
-    EXPECT_LT((left - right).lpNorm<Eigen::Infinity>(), 1e-3);
+  for (int k = 0; k < aero.configuration_count(); ++k) {
+    SCOPED_TRACE(aero.configuration_name(k));
+    std::vector<double> machs = {0.2};
+    for (const auto& c : aero_of(p).configurations[static_cast<size_t>(k)].conditions) machs.push_back(c.mach);
+    machs.push_back(0.95);
+    const double e = 1e-9, h = 1e-5;
+    for (double m : machs) {
+      SCOPED_TRACE(m);
+      EXPECT_LT((coefficient_vector(aero, m + e, k) - coefficient_vector(aero, m - e, k)).lpNorm<Eigen::Infinity>(), 1e-7);
+      // Left and right slopes agree (to the O(h) of one-sided differences).
+      const auto left = (coefficient_vector(aero, m, k) - coefficient_vector(aero, m - h, k)) / h;
+      const auto right = (coefficient_vector(aero, m + h, k) - coefficient_vector(aero, m, k)) / h;
+      EXPECT_LT((left - right).lpNorm<Eigen::Infinity>(), 1e-3);
+    }
+    // No jump anywhere: a fine sweep changes no coefficient by more than a bounded slope allows.
+    for (double m = 0.2; m < 0.95; m += 1e-3)
+      EXPECT_LT((coefficient_vector(aero, m + 1e-3, k) - coefficient_vector(aero, m, k)).lpNorm<Eigen::Infinity>(), 5e-3)
+          << m;
   }
-  // No jump anywhere: a fine sweep changes no coefficient by more than a bounded slope allows.
-  for (double m = 0.2; m < 0.95; m += 1e-3)
-    EXPECT_LT((eval(m + 1e-3) - eval(m)).lpNorm<Eigen::Infinity>(), 5e-3) << m;
-  // The blend weight: 0 at a condition, 1/2 halfway, monotonic.
-  const auto& c = aero_of(p).conditions;
+  // The blend weight of the clean conditions: 0 at a condition, 1/2 halfway, the ends held.
+  const auto& c = aero_of(p).configurations[0].conditions;
   EXPECT_EQ(aero.blend(c[1].mach).lower, 1);
   EXPECT_DOUBLE_EQ(aero.blend(c[1].mach).weight, 0.0);
-  EXPECT_NEAR(aero.blend(0.5 * (c[2].mach + c[3].mach)).weight, 0.5, 1e-12);
+  EXPECT_NEAR(aero.blend(0.5 * (c[1].mach + c[2].mach)).weight, 0.5, 1e-12);
   EXPECT_EQ(aero.blend(0.1).lower, 0);
   EXPECT_DOUBLE_EQ(aero.blend(0.1).weight, 0.0);
-  EXPECT_EQ(aero.blend(0.99).lower, 3);
+  EXPECT_EQ(aero.blend(0.99).lower, 2);
   EXPECT_DOUBLE_EQ(aero.blend(0.99).weight, 0.0);
+}
+
+// Between two configurations the coefficients are the blend of the two, continuous with a
+// continuous slope in the flaps' position: at a setting exactly that configuration's, halfway
+// the mean of the two (smoothstep(1/2) = 1/2), and no slope at either setting.
+TEST(B747Aero, ConfigurationBlendIsContinuous) {
+  const AircraftParams p = b747_params();
+  const B747Aero aero(aero_of(p));
+  const double m = 0.3, h = 1e-6;
+  for (int k = 0; k + 1 < aero.configuration_count(); ++k) {
+    SCOPED_TRACE(k);
+    const auto lo = coefficient_vector(aero, m, k), hi = coefficient_vector(aero, m, k + 1);
+    EXPECT_LT((coefficient_vector(aero, m, k + 0.5) - 0.5 * (lo + hi)).lpNorm<Eigen::Infinity>(), 1e-12);
+    EXPECT_LT((coefficient_vector(aero, m, k + h) - lo).lpNorm<Eigen::Infinity>(), 1e-9);
+    EXPECT_LT((coefficient_vector(aero, m, k + 1 - h) - hi).lpNorm<Eigen::Infinity>(), 1e-9);
+    for (double x = k; x < k + 1; x += 0.01)
+      EXPECT_LT((coefficient_vector(aero, m, x + 0.01) - coefficient_vector(aero, m, x)).lpNorm<Eigen::Infinity>(),
+                0.02 * (hi - lo).lpNorm<Eigen::Infinity>() + 1e-12)
+          << x;
+  }
+  // Beyond the ends: the end configuration.
+  EXPECT_LT((coefficient_vector(aero, m, -1.0) - coefficient_vector(aero, m, 0.0)).lpNorm<Eigen::Infinity>(), 1e-15);
+  EXPECT_LT((coefficient_vector(aero, m, 5.0) - coefficient_vector(aero, m, 2.0)).lpNorm<Eigen::Infinity>(), 1e-15);
 }
 
 // Cruise (M 0.8 at 35 000 ft) with an elevator doublet, open loop for 60 s: the short period

@@ -101,8 +101,12 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
   double cas_dev = 0.0, cas_sq = 0.0, cas_sum = 0.0, h_max = 0.0, t_level = -1.0, mach_sum = 0.0, mach_dev = 0.0;
   int cas_n = 0, mach_n = 0, on_stop = 0, on_rate_limit = 0, n = 0;
   TruthSample prev;
+  double retraction_cas = -1.0, configuration_first = -1.0, configuration_last = -1.0;
   const auto headline = [&](const TruthSample& s) {
     const double ft = s.altitude_m / kFtToM;
+    if (n == 0) configuration_first = s.configuration;
+    if (retraction_cas < 0 && n > 0 && s.configuration < prev.configuration) retraction_cas = prev.cas_mps / kKtToMps;
+    configuration_last = s.configuration;
     if (ft > 4000 && ft < 9500) {  // the 250 kt segment, away from its accelerations
       const MeanAirMotion m = mean_air_motion(s, spec.environment.wind.at(s.altitude_m));
       const double cas_mean_air = cas_from_mach(m.tas_mps * s.mach / s.tas_mps, s.p_static_Pa);
@@ -135,6 +139,12 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
     ++n;
   };
   const Headline h = fly("takeoff-climb", headline);
+  // Flaps 20 at the lift-off, retracted by the crew as the CAS passes 230 kt (the lever moves at
+  // that sample, the flaps leave their setting at the next), clean to the cruise.
+  EXPECT_EQ(configuration_first, 1.0);
+  EXPECT_GT(retraction_cas, 230.0);
+  EXPECT_LT(retraction_cas, 233.0);
+  EXPECT_EQ(configuration_last, 0.0);
   EXPECT_NEAR(h.h_first, 35 * kFtToM, 1e-6);
   // Altitude gained (measured: 7 m above the target at the end) and the capture (overshoot
   // 15 m, level at 1 075 s: 18 min).
@@ -142,11 +152,14 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
   EXPECT_LT(h_max, cruise_m + 30.0);
   EXPECT_GT(t_level, 1000.0);
   EXPECT_LT(t_level, 1150.0);
-  // 250 kt CAS relative to the mean air: measured 1.9 kt RMS, 5.3 kt at most; the true CAS,
-  // gusts and all, averages 249.0 kt.
+  // 250 kt CAS relative to the mean air. The flaps come up at 230 kt, 2 700-3 000 ft (the drag
+  // halves, the trim alpha rises 4 deg in the 20 s of travel); the speed-on-pitch loop's integral
+  // then takes about two minutes to return the speed (calm: 1.4 kt below at 4 500 ft). With the
+  // flaps blended in Mach (before the configuration was an input): 1.9 kt RMS, 5.3 kt at most,
+  // average 249.0 kt.
   EXPECT_LT(std::sqrt(cas_sq / cas_n), 2.5);
   EXPECT_LT(cas_dev, 6.5);
-  EXPECT_NEAR(cas_sum / cas_n, 250.0, 1.5);
+  EXPECT_NEAR(cas_sum / cas_n, 250.0, 3.0) << "measured 247.7 kt";
   // Cruise: Mach 0.7998 on average over the last 200 s, within 0.021 of 0.80 with the gusts.
   EXPECT_NEAR(mach_sum / mach_n, 0.80, 0.005);
   EXPECT_LT(mach_dev, 0.03);

@@ -139,6 +139,22 @@ B747FlightCondition decode_b747_condition(MapDecoder& d) {
   return c;
 }
 
+// A configuration's flight conditions, in increasing Mach order.
+std::vector<B747FlightCondition> decode_b747_conditions(MapDecoder& d, double alpha_min_rad) {
+  std::vector<B747FlightCondition> out;
+  const YAML::Node seq = d.sequence("conditions");
+  if (seq.size() < 1) d.fail_at("conditions", "expected at least one flight condition");
+  for (MapDecoder& c : sequence_of_maps(seq, d.file(), d.child_path("conditions"))) {
+    out.push_back(decode_b747_condition(c));
+    const auto& cur = out.back();
+    if (out.size() > 1 && !(cur.mach > out[out.size() - 2].mach))
+      c.fail_at("mach", fmt::format("expected conditions in increasing Mach order, found {:g} after {:g}",
+                                    cur.mach, out[out.size() - 2].mach));
+    if (!(alpha_min_rad < cur.alpha_trim_rad)) c.fail_at("alpha_trim_deg", "expected a trim alpha above alpha_min_deg");
+  }
+  return out;
+}
+
 B747AeroParams decode_b747(MapDecoder& d) {
   B747AeroParams p;
   p.wing_area_m2 = d.number("wing_area_m2", Range::positive());
@@ -146,17 +162,26 @@ B747AeroParams decode_b747(MapDecoder& d) {
   p.chord_m = d.number("chord_m", Range::positive());
   p.moment_reference_struct_m = d.vec3("moment_reference_struct_m");
   p.alpha_min_rad = d.number("alpha_min_deg", Range::closed(-30, 0)) * kDegToRad;
-  const YAML::Node seq = d.sequence("conditions");
-  if (seq.size() < 1) d.fail_at("conditions", "expected at least one flight condition");
-  const std::string path = d.child_path("conditions");
-  for (MapDecoder& c : sequence_of_maps(seq, d.file(), path)) {
-    p.conditions.push_back(decode_b747_condition(c));
-    const auto& cur = p.conditions.back();
-    if (p.conditions.size() > 1 && !(cur.mach > p.conditions[p.conditions.size() - 2].mach))
-      c.fail_at("mach", fmt::format("expected conditions in increasing Mach order, found {:g} after {:g}",
-                                    cur.mach, p.conditions[p.conditions.size() - 2].mach));
-    if (!(p.alpha_min_rad < cur.alpha_trim_rad))
-      c.fail_at("alpha_trim_deg", "expected a trim alpha above alpha_min_deg");
+  // One configuration as `conditions:`, or several as `configurations:` (by increasing flap).
+  const bool several = d.has("configurations");
+  if (several && d.has("conditions"))
+    d.fail_at("conditions", "expected either conditions (one configuration) or configurations, not both");
+  if (several) {
+    const YAML::Node seq = d.sequence("configurations");
+    if (seq.size() < 1) d.fail_at("configurations", "expected at least one configuration");
+    for (MapDecoder& k : sequence_of_maps(seq, d.file(), d.child_path("configurations"))) {
+      B747Configuration c;
+      c.name = k.string("name");
+      for (const auto& other : p.configurations)
+        if (other.name == c.name) k.fail_at("name", fmt::format("configuration '{}' is given twice", c.name));
+      c.conditions = decode_b747_conditions(k, p.alpha_min_rad);
+      c.min_cas_mps = k.number_or("min_cas_kt", 0.0, Range::non_negative()) * kKtToMps;
+      k.finish();
+      p.configurations.push_back(std::move(c));
+    }
+    p.configuration_travel_s = d.number("configuration_travel_s", Range::positive());
+  } else {
+    p.configurations.push_back({"clean", decode_b747_conditions(d, p.alpha_min_rad)});
   }
   return p;
 }

@@ -2,10 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "fdi/config/aircraft_file.hpp"
 #include "fdi/config/environment_file.hpp"
+#include "fdi/models/air_data.hpp"
+#include "fdi/models/atmosphere.hpp"
 #include "fdi/models/autopilot.hpp"
 #include "fdi/models/constants.hpp"
 #include "fdi/models/rigid_body.hpp"
@@ -88,6 +92,53 @@ IntegratorOptions decode_integrator(MapDecoder d) {
   return o;
 }
 
+// The flap lever: `configuration: {initial: NAME | by_speed, changes: [{at_s | cas_above_kt |
+// cas_below_kt, setting: NAME}, ...]}`, NAME one of the aircraft's configurations; by_speed: the
+// crew's choice at the initial speed (prepare_flight).
+ConfigurationPlan decode_configuration(MapDecoder d, const AeroModel& aero, bool& by_speed) {
+  std::vector<std::string> names;
+  for (int i = 0; i < aero.configuration_count(); ++i) names.push_back(aero.configuration_name(i));
+  auto index_of = [&](MapDecoder& m, const std::string& key) {
+    const std::string name = m.choice(key, names);
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  ConfigurationPlan plan;
+  names.push_back("by_speed");
+  by_speed = d.choice("initial", names) == "by_speed";
+  names.pop_back();
+  if (!by_speed) plan.initial = index_of(d, "initial");
+  if (auto seq = d.optional_sequence("changes")) {
+    for (MapDecoder& c : sequence_of_maps(*seq, d.file(), d.child_path("changes"))) {
+      ConfigurationChange ch;
+      const std::string trigger = c.one_of({"at_s", "cas_above_kt", "cas_below_kt"});
+      if (trigger == "at_s") ch.at_s = c.number("at_s", Range::non_negative());
+      if (trigger == "cas_above_kt") ch.cas_above_mps = c.number("cas_above_kt", Range::positive()) * kKtToMps;
+      if (trigger == "cas_below_kt") ch.cas_below_mps = c.number("cas_below_kt", Range::positive()) * kKtToMps;
+      ch.setting = index_of(c, "setting");
+      c.finish();
+      plan.changes.push_back(ch);
+    }
+  }
+  d.finish();
+  return plan;
+}
+
+// The spec with the crew's configuration at its initial speed (configuration_for_speed).
+FlightSpec with_configuration_by_speed(const FlightSpec& spec) {
+  FlightSpec s = spec;
+  s.configuration_by_speed = false;
+  const auto aero = make_aero_model(s.aircraft.aero);
+  std::vector<double> min_cas;
+  for (int i = 0; i < aero->configuration_count(); ++i) min_cas.push_back(aero->configuration_min_cas_mps(i));
+  AirState air;
+  const double h = s.initial.altitude_m;
+  if (!atmosphere(h, s.environment.atmosphere_at(h), air)) return s;  // trim reports it
+  const double mach = s.initial.mach ? *s.initial.mach : s.initial.tas_mps.value_or(0.0) / air.a_mps;
+  s.configuration.initial = configuration_for_speed(min_cas, cas_from_mach(mach, air.p_Pa));
+  s.initial.configuration = s.configuration.initial;
+  return s;
+}
+
 }  // namespace
 
 double default_gravity(const AircraftParams& a) { return a.gravity_mps2.value_or(kStandardGravity); }
@@ -134,7 +185,11 @@ FlightSpec load_flight_file(const std::string& path) {
       f.inputs.push_back(ci);
     }
   }
-  const ManoeuvreContext ctx{f.initial, f.duration_s, make_aero_model(f.aircraft.aero)->alpha_max(),
+  const auto aero = make_aero_model(f.aircraft.aero);
+  if (auto cfg = d.optional_map("configuration"))
+    f.configuration = decode_configuration(*cfg, *aero, f.configuration_by_speed);
+  f.initial.configuration = f.configuration.initial;
+  const ManoeuvreContext ctx{f.initial, f.duration_s, aero->alpha_max(),
                              f.aircraft.engines.at(0).throttle_min, f.aircraft.engines.at(0).throttle_max};
   if (auto ap = d.optional_map("autopilot")) f.autopilot = decode_autopilot(*ap, ctx);
   if (auto seq = d.optional_sequence("manoeuvres")) {
@@ -146,6 +201,7 @@ FlightSpec load_flight_file(const std::string& path) {
 }
 
 PreparedFlight prepare_flight(const FlightSpec& spec) {
+  if (spec.configuration_by_speed && !spec.recorded) return prepare_flight(with_configuration_by_speed(spec));
   PreparedFlight p;
   p.aircraft = std::make_unique<Aircraft>(spec.aircraft);
   if (spec.recorded) {  // nothing to trim or command: run_flight reads the file
@@ -160,8 +216,13 @@ PreparedFlight prepare_flight(const FlightSpec& spec) {
     p.trim = trim(*p.aircraft, spec.environment, spec.initial);  // in the mean wind
   } catch (const TrimError& e) {
     if (spec.initial_line == 0) throw;
-    throw ConfigError(spec.file, spec.initial_line, spec.initial_column, "initial",
-                      std::string("cannot be trimmed: ") + e.what());
+    std::string what = std::string("cannot be trimmed: ") + e.what();
+    const AeroModel& aero = p.aircraft->aero();
+    if (aero.configuration_count() > 1)
+      what += fmt::format(" (configuration '{}'; the flap lever, configuration: {{initial: NAME | by_speed}}, "
+                          "selects another)",
+                          aero.configuration_name(static_cast<int>(std::lround(spec.initial.configuration))));
+    throw ConfigError(spec.file, spec.initial_line, spec.initial_column, "initial", what);
   }
   p.setup.aircraft = p.aircraft.get();
   p.setup.environment = spec.environment;
@@ -178,7 +239,7 @@ PreparedFlight prepare_flight(const FlightSpec& spec) {
   if (spec.autopilot) {
     // Engaged at the trim: its states make its commands the trim's (an equilibrium).
     auto ap = std::make_shared<Autopilot>(*p.aircraft, spec.environment, p.trim, *spec.autopilot,
-                                          spec.manoeuvres, spec.inputs);
+                                          spec.manoeuvres, spec.inputs, spec.configuration);
     p.setup.initial_state = full_state(
         p.trim.state, make_layout(*p.aircraft, p.setup.environment, *ap), ap->initial_state());
     p.setup.commands = std::move(ap);
@@ -191,6 +252,7 @@ PreparedFlight prepare_flight(const FlightSpec& spec) {
   p.setup.duration_s = spec.duration_s;
   p.setup.rate_hz = spec.rate_hz;
   p.setup.integrator = spec.integrator;
+  p.setup.configuration = ConfigurationSchedule(spec.configuration, p.aircraft->aero().configuration_travel_s());
   return p;
 }
 

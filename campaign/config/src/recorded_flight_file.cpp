@@ -56,6 +56,9 @@ std::vector<Quantity> measurement_quantities() {
   std::vector<Quantity> q;
   for (int s = 0; s < kSignalCount; ++s)
     q.push_back({std::string(signal_name(s)), signal_dimension(signal_channel(s)), 0});
+  // The flaps' position (MeasurementFrame::configuration), optional: without it, the first
+  // configuration.
+  q.push_back({"configuration", Dimension::dimensionless, 0});
   return q;
 }
 

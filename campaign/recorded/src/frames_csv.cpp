@@ -11,6 +11,7 @@ std::vector<std::string> FramesCsvWriter::columns() {
   for (int s = 0; s < kSignalCount; ++s) c.emplace_back(signal_name(s));
   for (int s = 0; s < kSignalCount; ++s) c.push_back(fmt::format("valid_{}", signal_name(s)));
   for (int s = 0; s < kSignalCount; ++s) c.push_back(fmt::format("fresh_{}", signal_name(s)));
+  c.emplace_back("configuration");
   return c;
 }
 
@@ -27,6 +28,7 @@ void FramesCsvWriter::write(const MeasurementFrame& f) {
   for (double v : f.value) fmt::format_to(std::back_inserter(line_), ",{}", v);
   for (std::uint8_t flags : f.flags) line_ += (flags & kValid) ? ",1" : ",0";
   for (std::uint8_t flags : f.flags) line_ += (flags & kFresh) ? ",1" : ",0";
+  fmt::format_to(std::back_inserter(line_), ",{}", f.configuration);
   line_ += '\n';
   out_ << line_;
 }

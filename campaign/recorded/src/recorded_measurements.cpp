@@ -15,6 +15,9 @@ RecordedMeasurements::RecordedMeasurements(std::shared_ptr<const RecordedFlight>
     const int i = flight_->find(std::string(signal_name(s)));
     column_[static_cast<size_t>(s)] = i < 0 ? nullptr : &flight_->columns[static_cast<size_t>(i)];
   }
+  // The flaps' position (the frames CSV's last column); a file without it flew the aircraft's
+  // first configuration.
+  if (const int i = flight_->find("configuration"); i >= 0) configuration_ = &flight_->columns[static_cast<size_t>(i)];
   held_.value.fill(std::numeric_limits<double>::quiet_NaN());
   held_.flags.fill(0);
   last_raw_.fill(std::numeric_limits<double>::quiet_NaN());
@@ -44,6 +47,7 @@ bool RecordedMeasurements::next(MeasurementFrame& out, FaultInjector* faults) {
   const int k = row_++;
   const auto kk = static_cast<size_t>(k);
   out.t = flight_->t_s[kk];
+  if (configuration_ != nullptr && std::isfinite(configuration_->value[kk])) out.configuration = configuration_->value[kk];
   for (int s = 0; s < kSignalCount; ++s) {
     const auto si = static_cast<size_t>(s);
     const RecordedColumn* c = column_[si];

@@ -60,6 +60,7 @@ void SensorSuite::sample(int s, double ideal, double dt) {
 const MeasurementFrame& SensorSuite::step(const TruthSample& truth) {
   t_ = truth.t;
   frame_.t = truth.t;
+  frame_.configuration = truth.configuration;
   for (auto& f : frame_.flags) f &= static_cast<std::uint8_t>(~kFresh);
   for (int c = 0; c < kChannelCount; ++c) due_[c] = clock_[c].due(truth.t);
   step_iru(truth);

@@ -129,7 +129,8 @@ void add_flight_parameters(std::vector<DispersibleParameter>& t) {
             [v](auto& p) {
               using P = std::decay_t<decltype(p)>;
               if constexpr (std::is_same_v<P, B747AeroParams>) {
-                for (auto& c : p.conditions) c.cl_alpha *= v;
+                for (auto& k : p.configurations)
+                  for (auto& c : k.conditions) c.cl_alpha *= v;
               } else {
                 p.lift_slope *= v;
               }
@@ -142,7 +143,8 @@ void add_flight_parameters(std::vector<DispersibleParameter>& t) {
       [](RunInputs& r, double v) {
         auto* p = std::get_if<B747AeroParams>(&r.flight.aircraft.aero);
         if (!p) throw std::invalid_argument("cm_alpha_scale applies to the b747 aerodynamic model only");
-        for (auto& c : p->conditions) c.cm_alpha *= v;
+        for (auto& k : p->configurations)
+          for (auto& c : k.conditions) c.cm_alpha *= v;
       },
       [](const BuiltRun& b) { return scale_observed(b, built_pitch_stiffness); });
   cm.inapplicable = [](const RunInputs& r) -> std::string {

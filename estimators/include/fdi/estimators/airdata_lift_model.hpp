@@ -14,7 +14,10 @@
 //     the filter uses;
 //   - in Mach, linear between nodes 0.01 apart (the B747 model blends its flight conditions with
 //     a smoothstep in Mach: the linear interpolation is within 2e-4 of it);
-//   - the pitch-rate term as dC_L/dq_hat (q_hat = q c / (2V)) at each node, bilinear.
+//   - the pitch-rate term as dC_L/dq_hat (q_hat = q c / (2V)) at each node, bilinear;
+//   - one table per high-lift configuration of the model, blended by the flaps' position (known
+//     on board, MeasurementFrame::configuration) with the model's own weight (configuration.hpp),
+//     so the blend is the model's exactly.
 // Outside the grid: linear in alpha with the end slope; Mach clamped. A per-step evaluation is a
 // few multiplications instead of one or two evaluations of the full model and its finite
 // differences; the table costs ~14 000 model evaluations (about a millisecond) at construction.
@@ -42,18 +45,23 @@ class AirdataLiftModel {
   // Throws std::invalid_argument when the params are not a valid aircraft.
   explicit AirdataLiftModel(const AircraftParams& nominal);
 
-  LiftCoefficient lift(double alpha_rad, double mach, double q_hat) const;
+  // configuration: the flaps' position (configuration.hpp).
+  LiftCoefficient lift(double alpha_rad, double mach, double q_hat, double configuration) const;
 
-  // The aerodynamic configuration at a Mach number, for the FDI's J_CL (0: clean, 1: high lift).
-  // The aircraft models have no slat/flap input (the B747's flaps-20 data blend into the clean
-  // data with Mach; RCAM is an approach configuration), so it is read from the lift curve itself:
-  // slats and flaps shift the zero-lift angle down, from -2 to -3 deg for a cambered clean
-  // transport wing to -5 deg and below with flaps out (B747: -5.5 deg at its flaps-20 condition,
-  // -2.7 deg clean at M 0.65; RCAM -11.5 deg). High lift: zero-lift angle below kHighLiftZeroLiftDeg.
+  // The class of the configuration for the FDI's J_CL (0: clean, 1: high lift). The models'
+  // configurations carry names, not a flap angle (RCAM's one is an approach configuration), so
+  // the class is read from each configuration's lift curve at construction: slats and flaps shift
+  // the zero-lift angle down, from -2 to -3 deg for a cambered clean transport wing to -5 deg and
+  // below with flaps out (B747 at M 0.25: -5.5 deg with flaps 20, -8.7 deg flaps 30, -1.7 deg
+  // clean; RCAM -11.5 deg). High lift: zero-lift angle below kHighLiftZeroLiftDeg at
+  // kClassMach, the low speed the devices are made for (far from its data a configuration's
+  // extrapolated Mach terms would blur it). While the flaps move, the higher class of the two.
   static constexpr double kHighLiftZeroLiftDeg = -4.5;
-  int configuration(double mach) const;
-  // The zero-lift angle of the tabulated curve at a Mach number (-C_L(0) / C_L_alpha(0)), rad.
-  double zero_lift_alpha(double mach) const;
+  static constexpr double kClassMach = 0.25;
+  int high_lift_class(double configuration) const;
+  // The zero-lift angle of the tabulated curve (-C_L(0) / C_L_alpha(0)), rad.
+  double zero_lift_alpha(double mach, double configuration) const;
+  int configuration_count() const { return n_config_; }
 
   // The nominal aircraft's constants the lift equation needs.
   double mass_kg() const { return mass_kg_; }
@@ -66,10 +74,15 @@ class AirdataLiftModel {
   struct Node {
     double cl = 0.0, cl_alpha = 0.0, cl_q = 0.0;
   };
-  const Node& node(int i_mach, int i_alpha) const { return nodes_[static_cast<size_t>(i_mach * n_alpha_ + i_alpha)]; }
+  const Node& node(int config, int i_mach, int i_alpha) const {
+    return nodes_[static_cast<size_t>((config * n_mach_ + i_mach) * n_alpha_ + i_alpha)];
+  }
+  // One configuration's table.
+  LiftCoefficient table_lift(int config, double alpha_rad, double mach, double q_hat) const;
 
-  int n_alpha_ = 0, n_mach_ = 0;
+  int n_alpha_ = 0, n_mach_ = 0, n_config_ = 0;
   std::vector<Node> nodes_;
+  std::vector<int> high_lift_;  // per configuration
   double mass_kg_ = 0.0, area_m2_ = 0.0, chord_m_ = 0.0;
   std::optional<double> fixed_density_;
 };

@@ -36,6 +36,7 @@ struct AirdataTrustedInputs {
   Vec3 omega_body = Vec3::Zero();     // p, q, r (vane local flow; q in C_L)
   double n_x = 0.0;                   // longitudinal load factor at the CG
   double z_g_m = 0.0;                 // geopotential altitude
+  double configuration = 0.0;         // the flaps' position (the C_L model's configuration)
 };
 
 // The air-relative state and the atmosphere at (X, Z), with the gradients every observation

@@ -42,6 +42,7 @@ struct LiftMeasurement {
   double qbar_Pa = 0.0;   // dynamic pressure of the median probes (0: fixed-density model, from V)
   double mach = 0.0;
   double q_rate = 0.0;    // pitch rate, rad/s
+  double configuration = 0.0;  // the flaps' position (MeasurementFrame::configuration)
   double var_z = 0.0;     // sensor part of R: the accelerometer noise, m^2/s^4
   double rel_var_qbar = 0.0;  // var(qbar) / qbar^2 from the pressure noise
 };

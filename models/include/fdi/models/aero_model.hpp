@@ -4,6 +4,7 @@
 // and moments; a second model is one new class, the rigid body is untouched.
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "fdi/models/linear_algebra.hpp"
 
@@ -25,6 +26,9 @@ struct AeroInput {
   // p_hat = p b / (2V), q_hat = q c / (2V), r_hat = r b / (2V).
   double p_hat = 0.0, q_hat = 0.0, r_hat = 0.0;
   SurfacePositions surfaces;
+  // The high-lift configuration's position (configuration.hpp): 0 the model's first
+  // configuration, 1 its second, ...; between two, their blend. A model with one ignores it.
+  double configuration = 0.0;
 };
 
 struct AeroCoefficients {
@@ -56,6 +60,14 @@ class AeroModel {
   // The angle-of-attack range over which the model's data hold; trim refuses to leave it.
   virtual double alpha_max() const = 0;
   virtual double alpha_min() const = 0;
+  // The high-lift configurations the model tabulates, by increasing flap (configuration.hpp),
+  // and the time its flaps take from one to the next.
+  virtual int configuration_count() const { return 1; }
+  virtual std::string configuration_name(int) const { return "as modelled"; }
+  virtual double configuration_travel_s() const { return 1.0; }
+  // The crew's minimum calibrated airspeed in a configuration (0: none), by which a flight may
+  // choose its configuration at the start (configuration_for_speed).
+  virtual double configuration_min_cas_mps(int) const { return 0.0; }
 };
 
 }  // namespace fdi

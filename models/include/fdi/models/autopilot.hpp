@@ -50,6 +50,7 @@
 #include "fdi/models/autopilot_effectiveness.hpp"
 #include "fdi/models/autopilot_params.hpp"
 #include "fdi/models/command_source.hpp"
+#include "fdi/models/configuration.hpp"
 #include "fdi/models/control_schedule.hpp"
 #include "fdi/models/environment.hpp"
 #include "fdi/models/manoeuvre.hpp"
@@ -78,9 +79,11 @@ class Autopilot final : public CommandSource {
   // trim (an altitude hold needs a level trim, a heading hold a wings-level one), when the
   // aircraft lacks the control authority to normalise a loop by (at the trim or at a point of the
   // gain schedule), or when no point of a climb's speed schedule can be trimmed level.
+  // configuration: the flight's flap-lever plan; the gain schedule is measured in every
+  // configuration the flaps pass through.
   Autopilot(const Aircraft& aircraft, const Environment& env, const TrimResult& trim,
             AutopilotParams params, std::vector<Manoeuvre> manoeuvres = {},
-            std::vector<ControlInput> open_loop = {});
+            std::vector<ControlInput> open_loop = {}, const ConfigurationPlan& configuration = {});
 
   ControlCommands commands(double t, double segment_hint, const TruthSample& truth,
                            std::span<const double> x, std::span<double> xdot) const override;
@@ -94,6 +97,7 @@ class Autopilot final : public CommandSource {
   // A point of the gain schedule without level flight (its trim failed): the neighbours'
   // effectiveness is interpolated there. A speed schedule with no point at all is refused.
   struct SkippedSchedulePoint {
+    int configuration = 0;
     double altitude_m = 0.0;
     double mach = 0.0;
     std::string reason;  // the trim's error
@@ -101,7 +105,11 @@ class Autopilot final : public CommandSource {
   const std::vector<SkippedSchedulePoint>& skipped_schedule_points() const { return skipped_schedule_points_; }
 
   const ControlEffectiveness& effectiveness() const { return eff_; }
-  const EffectivenessSchedule& effectiveness_schedule() const { return eff_schedule_; }
+  // The gain schedule in the trim's configuration, and in another one the flight flies.
+  const EffectivenessSchedule& effectiveness_schedule() const { return effectiveness_schedule(trim_configuration_); }
+  const EffectivenessSchedule& effectiveness_schedule(int configuration) const {
+    return eff_schedules_[static_cast<size_t>(configuration - lowest_configuration_)];
+  }
   const AutopilotParams& params() const { return p_; }
 
  private:
@@ -196,9 +204,12 @@ class Autopilot final : public CommandSource {
   void plan_path(const TrimResult& trim);
   void plan_manoeuvres(const Aircraft& ac, const TrimResult& trim);
   // The gain schedule: eff_ at the trim, and level trims along each speed schedule of the path.
-  void schedule_effectiveness(const Aircraft& ac, const Environment& env, const TrimResult& ref);
+  void schedule_effectiveness(const Aircraft& ac, const Environment& env, const TrimResult& ref,
+                              const ConfigurationPlan& plan);
+  // The schedule's effectiveness at a configuration's position and a Mach number.
+  ControlEffectiveness effectiveness_at(double configuration, double mach) const;
   // The level trims along one speed schedule between two altitudes.
-  void schedule_segment(const Aircraft& ac, const Environment& env, const TrimResult& ref, const SpeedSchedule& sched,
+  int schedule_segment(int configuration, const Aircraft& ac, const Environment& env, const TrimResult& ref, const SpeedSchedule& sched,
                         double from_m, double to_m);
   // tas_mean: the airspeed relative to the mean air (mean_air_motion.hpp), which the speed loops
   // hold.
@@ -209,7 +220,9 @@ class Autopilot final : public CommandSource {
   AutopilotParams p_;
   ControlEffectiveness eff_;  // at the trim
   // The law's normalisation by Mach: eff_ alone, or with points along a speed schedule.
-  EffectivenessSchedule eff_schedule_;
+  std::vector<EffectivenessSchedule> eff_schedules_;  // lowest_configuration_ upwards
+  int lowest_configuration_ = 0, trim_configuration_ = 0, configuration_count_ = 1;
+  bool each_segment_needs_a_point_ = true;
   std::vector<SkippedSchedulePoint> skipped_schedule_points_;
   Eigen::Matrix2d lateral_inverse_;  // at the trim
   ControlSchedule open_loop_;  // increments only (zero base)

@@ -45,6 +45,9 @@ ControlEffectiveness control_effectiveness(const Aircraft& aircraft, const Envir
 ControlEffectiveness refer_to(const ControlEffectiveness& e, const TruthSample& at,
                               const TruthSample& reference, double density_lapse_exponent);
 
+// The numbers of two schedule points mixed, (1 - w) a + w b (a's dynamic pressure).
+ControlEffectiveness mix(const ControlEffectiveness& a, const ControlEffectiveness& b, double w);
+
 // Effectiveness referred to one trim at several Mach numbers, interpolated linearly in Mach and
 // held beyond the ends: the law's normalisation scheduled with Mach (gain scheduling), so that
 // its bandwidths hold from lift-off to cruise. One point: that point everywhere.

@@ -7,9 +7,11 @@
 //    lift and drag in stability axes at the current alpha, rotated to body axes; the rolling and
 //    yawing moments are evaluated in stability axes at the current alpha (their derivatives are
 //    stability-axis data) and rotated back;
-//  - the local models are blended in Mach with a C1 weight (smoothstep) between neighbouring
-//    conditions; outside the tabulated range the end condition applies alone (its derivatives held,
-//    its Mach terms extrapolating linearly);
+//  - the local models of one high-lift configuration are blended in Mach with a C1 weight
+//    (smoothstep) between neighbouring conditions; outside the tabulated range the end condition
+//    applies alone (its derivatives held, its Mach terms extrapolating linearly);
+//  - the configurations (clean, flaps 20, flaps 30 with the gear down) are an input
+//    (AeroInput::configuration, configuration.hpp): between two, their coefficients blend;
 //  - the lift bends smoothly (C1) from its linear curve at a break angle to CL_max, and the drag is
 //    an induced-drag polar that reproduces the tabulated CD and CD_alpha at the trim.
 // Elevator, aileron and rudder are deflections from the tabulated trim (the stabiliser is held at
@@ -51,6 +53,16 @@ struct B747FlightCondition {
   bool is_valid(std::string* why) const;
 };
 
+// One high-lift configuration: its flight conditions, blended in Mach.
+struct B747Configuration {
+  std::string name;
+  std::vector<B747FlightCondition> conditions;  // in increasing Mach order
+  // The crew's minimum speed in it (a manoeuvre margin above the stall), CAS; 0: none.
+  double min_cas_mps = 0.0;
+
+  bool is_valid(std::string* why) const;
+};
+
 struct B747AeroParams {
   // CR-2144 Table IX-3 / Fig IX-2: S = 5500 ft^2, b = 195.68 ft, c-bar = 27.31 ft.
   double wing_area_m2 = 510.967;
@@ -59,7 +71,9 @@ struct B747AeroParams {
   // Where the data's moments act (CR-2144: the CG at 0.25 c-bar), structural frame.
   Vec3 moment_reference_struct_m = Vec3::Zero();
   double alpha_min_rad = -0.0873;  // trim refuses to go below (alpha_max: the highest stall angle)
-  std::vector<B747FlightCondition> conditions;  // in increasing Mach order
+  // By increasing flap (configuration.hpp): the first is the clean aircraft.
+  std::vector<B747Configuration> configurations;
+  double configuration_travel_s = 20.0;  // the flaps' travel from one configuration to the next
 
   bool is_valid(std::string* why) const;
 };
@@ -71,14 +85,18 @@ class B747Aero final : public AeroModel {
   const AeroReference& reference() const override { return ref_; }
   double alpha_max() const override { return alpha_max_; }
   double alpha_min() const override { return p_.alpha_min_rad; }
+  int configuration_count() const override { return static_cast<int>(p_.configurations.size()); }
+  std::string configuration_name(int i) const override { return p_.configurations[static_cast<size_t>(i)].name; }
+  double configuration_travel_s() const override { return p_.configuration_travel_s; }
+  double configuration_min_cas_mps(int i) const override { return p_.configurations[static_cast<size_t>(i)].min_cas_mps; }
 
-  // The blend weight of condition i+1 against condition i at a Mach number, and the index i;
-  // exposed for tests of the schedule.
+  // The blend weight of condition i+1 against condition i of a configuration at a Mach number,
+  // and the index i; exposed for tests of the schedule.
   struct Blend {
     int lower = 0;
     double weight = 0.0;  // 0: condition `lower` alone; 1: condition `lower + 1` alone
   };
-  Blend blend(double mach) const;
+  Blend blend(double mach, int configuration = 0) const;
 
  private:
   B747AeroParams p_;

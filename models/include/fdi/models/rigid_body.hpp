@@ -8,6 +8,7 @@
 #include "fdi/models/aircraft.hpp"
 #include "fdi/models/attitude.hpp"
 #include "fdi/models/command_source.hpp"
+#include "fdi/models/configuration.hpp"
 #include "fdi/models/controls.hpp"
 #include "fdi/models/environment.hpp"
 #include "fdi/models/truth_sample.hpp"
@@ -50,6 +51,10 @@ struct FlightModel {
   const Environment* environment = nullptr;
   const CommandSource* commands = nullptr;
   StateLayout layout;
+  // The high-lift configuration: the flight's schedule, or (none) a fixed position (a trim's).
+  const ConfigurationSchedule* configuration = nullptr;
+  double fixed_configuration = 0.0;
+  double configuration_at(double t) const { return configuration ? configuration->position(t) : fixed_configuration; }
 };
 FlightModel make_flight_model(const Aircraft& ac, const Environment& env, const CommandSource& src);
 

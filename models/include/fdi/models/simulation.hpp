@@ -9,8 +9,10 @@
 
 #include "fdi/models/aircraft.hpp"
 #include "fdi/models/command_source.hpp"
+#include "fdi/models/configuration.hpp"
 #include "fdi/models/environment.hpp"
 #include "fdi/models/ode_solver.hpp"
+#include "fdi/models/rigid_body.hpp"
 #include "fdi/models/truth_sample.hpp"
 
 namespace fdi {
@@ -28,7 +30,14 @@ struct SimulationSetup {
   double duration_s = 0.0;
   double rate_hz = 100.0;  // truth output rate
   IntegratorOptions integrator;
+  // The flap lever's plan as flown (each run fires it afresh from a copy); by default the
+  // aircraft's first configuration throughout.
+  ConfigurationSchedule configuration;
 };
+
+// The setup's flight as an ODE model, its flap schedule as set up (no lever moved yet): for
+// derivatives outside simulate() (tests, benchmarks, equilibria).
+FlightModel make_flight_model(const SimulationSetup& s);
 
 struct SimulationStats {
   IntegratorStats integrator;

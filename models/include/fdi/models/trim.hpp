@@ -18,6 +18,7 @@ struct TrimRequest {
   double gamma_rad = 0.0;          // air-relative flight-path angle
   double heading_rad = 0.0;
   double turn_rate_radps = 0.0;    // 0: wings level; otherwise a coordinated turn (f_y = 0)
+  double configuration = 0.0;      // the high-lift configuration's position (configuration.hpp)
 };
 
 struct TrimResult {

@@ -48,6 +48,7 @@ struct TruthSample {
   std::array<double, kMaxEngineCount> thrust_N{};
   int engine_count = 0;
   double lift_coefficient = 0.0, drag_coefficient = 0.0;
+  double configuration = 0.0;  // the high-lift configuration's position (configuration.hpp)
 };
 
 // Specific force at a body point r from the CG: f_cg + wdot x r + w x (w x r).

@@ -34,6 +34,12 @@ struct FlightSpec {
   // Without an autopilot the flight is open loop: the trim commands plus the inputs.
   std::optional<AutopilotParams> autopilot;
   std::vector<Manoeuvre> manoeuvres;  // flown by the autopilot
+  // The flap lever (`configuration:`): its setting at the trim and its moves; by default the
+  // aircraft's first configuration throughout. initial.configuration is its initial setting.
+  ConfigurationPlan configuration;
+  // `initial: by_speed`: the crew's configuration at the initial speed (the first whose minimum
+  // CAS it reaches, the aircraft file's min_cas_kt), chosen by prepare_flight for each run.
+  bool configuration_by_speed = false;
   // Dryden turbulence (air.turbulence); the field is built by prepare_flight, oriented along the
   // initial heading. Its seed may be replaced (fdibench simulate --seed) before that.
   std::optional<DrydenSpec> turbulence;

@@ -32,6 +32,7 @@ class RecordedMeasurements {
 
   std::shared_ptr<const RecordedFlight> flight_;
   std::array<const RecordedColumn*, kSignalCount> column_{};  // null: not in the file
+  const RecordedColumn* configuration_ = nullptr;  // the flaps' position column, if the file has one
   MeasurementFrame held_;                     // the last sample of each signal (after faults)
   std::array<double, kSignalCount> last_raw_{};  // the last recorded number (FreshRule::on_change)
   int row_ = 0;

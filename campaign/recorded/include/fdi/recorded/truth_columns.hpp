@@ -83,6 +83,7 @@ void for_each_truth_column(Sample& s, int engines, F&& f) {
   vec("p_earth", "q_earth", "r_earth", D::angular_rate, s.earth_rate_body);
   vec("p_nav", "q_nav", "r_nav", D::angular_rate, s.navigation_rate_body);
   vec("ax_kin", "ay_kin", "az_kin", D::acceleration, s.kinematic_accel_correction_body);
+  scalar("configuration", D::dimensionless, s.configuration);  // the flaps' position (configuration.hpp)
 }
 
 }  // namespace fdi

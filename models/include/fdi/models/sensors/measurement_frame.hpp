@@ -74,6 +74,10 @@ struct MeasurementFrame {
   double t = 0.0;
   std::array<double, kSignalCount> value{};
   std::array<std::uint8_t, kSignalCount> flags{};
+  // The flaps' position on the bus (the flap-lever system's own position sensors), in the
+  // aircraft's configurations (configuration.hpp: 0 its first, 1 its second, ...): a discrete,
+  // known input, not a measurement with errors or faults.
+  double configuration = 0.0;
 
   double operator()(Channel c, int sensor = 0) const { return value[signal_index(c, sensor)]; }
   bool valid(Channel c, int sensor = 0) const { return flags[signal_index(c, sensor)] & kValid; }
