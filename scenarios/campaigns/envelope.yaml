@@ -6,11 +6,13 @@
 # reference: scenarios/estimators/envelope.yaml). `fdibench report DB --by flight` gives
 # its per-flight table: pooled over flights, a failure in one phase of flight hides.
 #
-# Not yet in it (issue 15, section 1): a descent through a wind gradient with a turn, and an
-# approach with flaps, gear and a go-around; the B747 model has no flap or gear configuration yet.
+# The descent (through a westerly jet's gradient, with a turn) and the approach (flaps 20 then 30
+# with the gear down, moderate turbulence and a low-level shear, a go-around at 205 s) fly the
+# B747's high-lift configurations as the crew selects them (scenarios/aircraft/b747.yaml).
 # The onset is one distribution for every flight (the campaign format disperses over all flights):
 # U(5, 80) s puts it before, during and after each manoeuvre (pitch-up at 10 s, sideslip 10-25 s,
-# the turn from 20 s, the take-off's thrust reduction at 40 s).
+# the turn from 20 s, the take-off's thrust reduction at 40 s, the descent's turn from 60 s in the
+# wind gradient, the approach's deceleration toward the flaps-30 selection at 175 kt).
 name: envelope
 seed: 20261221
 flights:
@@ -20,6 +22,8 @@ flights:
   - {name: sideslip, file: ../flights/sideslip.yaml}
   - {name: climb-turn, file: ../flights/climb-turn.yaml}
   - {name: takeoff-climb, file: ../flights/takeoff-climb.yaml}
+  - {name: descent, file: ../flights/descent.yaml}
+  - {name: approach, file: ../flights/approach-go-around.yaml}
 sensors: ../sensors/default.yaml
 estimators: ../estimators/envelope.yaml
 dispersions:
