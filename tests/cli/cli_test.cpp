@@ -162,6 +162,28 @@ TEST_F(Cli, TrimPrintsTheModesOfTheLinearisedModel) {
   EXPECT_NEAR(j["modes"]["dutch_roll"]["zeta"].get<double>() / 0.0823, 1.0, 0.10);
 }
 
+// The landing configuration (flaps 30, gear down) at CR-2144's FC 1 (sea level, M 0.198): Table IX-5
+// gives the short period at 0.771 rad/s, zeta 0.616; a name the aircraft lacks is refused with the
+// names it has.
+TEST_F(Cli, TrimInAConfigurationAndRefusesAnUnknownOne) {
+  const std::string b747 = fdi::test::source_path("scenarios/aircraft/b747.yaml");
+  const CliResult r = run({"trim", "--aircraft", b747, "--altitude-m", "0", "--mach", "0.198", "--configuration",
+                           "landing", "--modes", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("configuration"), "landing");
+  EXPECT_NEAR(j["modes"]["short_period"]["omega_n_radps"].get<double>() / 0.771, 1.0, 0.10);
+  EXPECT_NEAR(j["modes"]["short_period"]["zeta"].get<double>() / 0.616, 1.0, 0.10);
+  const CliResult bad = run({"trim", "--aircraft", b747, "--altitude-m", "0", "--mach", "0.198", "--configuration",
+                             "flaps_30"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "fdibench trim: --configuration flaps_30: expected one of clean, flaps_20, landing\n");
+  // Clean at M 0.198 is below the clean model's stall: the trim says so.
+  const CliResult slow = run({"trim", "--aircraft", b747, "--altitude-m", "0", "--mach", "0.198"});
+  EXPECT_EQ(slow.exit_code, 2);
+  EXPECT_NE(slow.err.find("too slow"), std::string::npos) << slow.err;
+}
+
 // A flight with turbulence is reproduced by its seed: the same seed gives the same CSV byte for
 // byte, another seed another flight.
 TEST_F(Cli, TurbulenceIsReproducedByItsSeed) {

@@ -173,6 +173,51 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
   EXPECT_GT(h.beta_max, 1.0);  // moderate turbulence at low altitude is felt
 }
 
+// The descent through the westerly jet's gradient: 1 500 ft/min at 300 kt CAS, the 25-degree turn
+// flown in the gradient (measured: 20 000 -> 14 371 ft in 240 s, bank 25.8 deg at most).
+TEST(FlightLibrary, DescentFliesThroughTheWindGradientWithATurn) {
+  double cas_min = 1e9, cas_max = 0.0, wind_first = 0.0, wind_last = 0.0;
+  bool first = true;
+  const Headline h = fly("descent", [&](const TruthSample& s) {
+    if (first) wind_first = s.wind_ned_mps.y();
+    first = false;
+    wind_last = s.wind_ned_mps.y();
+    if (s.t > 30.0) cas_min = std::min(cas_min, s.cas_mps / kKtToMps), cas_max = std::max(cas_max, s.cas_mps / kKtToMps);
+  });
+  EXPECT_LT(h.h_last - h.h_first, -1500.0);  // 7.62 m/s for 230 s: 1 750 m
+  EXPECT_GT(h.h_last - h.h_first, -1900.0);
+  EXPECT_GT(h.phi_max, 24.0);
+  EXPECT_LT(h.phi_max, 28.0);
+  EXPECT_GT(wind_first - wind_last, 5.0);  // the gradient crossed, gusts and all
+  EXPECT_GT(cas_min, 290.0);
+  EXPECT_LT(cas_max, 312.0);
+}
+
+// The approach: flaps 20, then flaps 30 and the gear down as the speed falls through 175 kt, the
+// go-around at 205 s back to flaps 20 and up to 3 000 ft (measured: lowest 304 ft, 3 178 ft at the
+// end).
+TEST(FlightLibrary, ApproachSelectsTheLandingFlapsAndGoesAround) {
+  double h_min = 1e9, max_configuration = 0.0, configuration_last = -1.0, cas_at_landing_flaps = -1.0;
+  TruthSample prev;
+  bool first = true;
+  const Headline h = fly("approach-go-around", [&](const TruthSample& s) {
+    h_min = std::min(h_min, s.altitude_m);
+    max_configuration = std::max(max_configuration, s.configuration);
+    if (!first && cas_at_landing_flaps < 0 && s.configuration > prev.configuration) cas_at_landing_flaps = prev.cas_mps / kKtToMps;
+    configuration_last = s.configuration;
+    prev = s;
+    first = false;
+  });
+  EXPECT_EQ(max_configuration, 2.0);
+  EXPECT_EQ(configuration_last, 1.0);
+  EXPECT_LT(cas_at_landing_flaps, 175.0);
+  EXPECT_GT(cas_at_landing_flaps, 170.0);
+  EXPECT_LT(h_min / kFtToM, 400.0);
+  EXPECT_GT(h_min / kFtToM, 150.0);
+  EXPECT_GT(h.h_last / kFtToM, 2500.0);
+  EXPECT_LT(h.alpha_max, 14.0);  // flaps 30 stall at 19.6 deg
+}
+
 TEST(FlightLibrary, ApproachAndRcamManoeuvresRunWithTheIdentity) {
   const Headline a = fly("approach");
   EXPECT_GT(a.beta_max, 0.3);

@@ -22,6 +22,7 @@ struct TrimOptions {
   std::optional<double> tas_mps, mach;
   double gamma_deg = 0.0, heading_deg = 0.0, turn_rate_dps = 0.0, delta_isa_K = 0.0;
   std::optional<double> gravity;
+  std::string configuration;  // a name of the aircraft's configurations; empty: its first
   bool json = false;
   bool modes = false;
 };
@@ -54,7 +55,7 @@ void print_modes(const nlohmann::json& m) {
 }
 
 nlohmann::json to_json(const AircraftParams& ac, const TrimResult& r, const TrimOptions& o,
-                       const Environment& env) {
+                       const Environment& env, const std::string& configuration) {
   nlohmann::json j;
   j["aircraft"] = ac.name;
   j["condition"] = {{"altitude_m", o.altitude_m}, {"tas_mps", r.tas_mps}, {"mach", r.mach},
@@ -77,12 +78,13 @@ nlohmann::json to_json(const AircraftParams& ac, const TrimResult& r, const Trim
   j["controls"]["throttle"] = thr;
   j["thrust_N"] = thrust;
   j["coefficients"] = {{"CL", r.truth.lift_coefficient}, {"CD", r.truth.drag_coefficient}};
+  j["configuration"] = configuration;
   j["residual"] = r.residual;
   j["iterations"] = r.iterations;
   return j;
 }
 
-void print_text(const AircraftParams& ac, const TrimResult& r, const TrimOptions& o) {
+void print_text(const AircraftParams& ac, const TrimResult& r, const TrimOptions& o, const std::string& configuration) {
   const auto deg = [](double x) { return x * kRadToDeg; };
   fmt::print("trim of {} at {:.1f} m, TAS {:.3f} m/s (Mach {:.4f}, CAS {:.3f} m/s), gamma {:.2f} deg, {}\n",
              ac.name, o.altitude_m, r.tas_mps, r.mach, r.truth.cas_mps, o.gamma_deg,
@@ -103,7 +105,8 @@ void print_text(const AircraftParams& ac, const TrimResult& r, const TrimOptions
   for (size_t e = 0; e < ac.engines.size(); ++e)
     fmt::print("  engine {}  throttle {:.7f}, thrust {:.1f} N\n", e + 1, r.commands.throttle[e],
                r.thrust_N[e]);
-  fmt::print("  CL {:.6f}, CD {:.6f}\n", r.truth.lift_coefficient, r.truth.drag_coefficient);
+  fmt::print("  CL {:.6f}, CD {:.6f}, configuration {}\n", r.truth.lift_coefficient, r.truth.drag_coefficient,
+             configuration);
   fmt::print("  residual  {:.2e} (max |d state/dt|), {} Newton iterations\n", r.residual,
              r.iterations);
 }
@@ -129,6 +132,9 @@ Command add_trim_command(CLI::App& app) {
       ->check(CLI::Range(-60.0, 60.0));
   sub->add_option("--gravity-mps2", o->gravity, "Gravity (default: the aircraft model's own, else 9.80665)")
       ->check(CLI::Range(9.7, 9.9));
+  sub->add_option("--configuration", o->configuration,
+                  "High-lift configuration, one of the aircraft file's (b747: clean, flaps_20, landing; default: its "
+                  "first)");
   sub->add_flag("--json", o->json, "Print the result as JSON");
   sub->add_flag("--modes", o->modes, "Also linearise at the trim and print the modes");
   return [o, sub, tas, mach]() -> int {
@@ -148,13 +154,28 @@ Command add_trim_command(CLI::App& app) {
     rq.gamma_rad = o->gamma_deg * kDegToRad;
     rq.heading_rad = o->heading_deg * kDegToRad;
     rq.turn_rate_radps = o->turn_rate_dps * kDegToRad;
+    if (!o->configuration.empty()) {
+      const AeroModel& aero = aircraft.aero();
+      std::string names;
+      int found = -1;
+      for (int i = 0; i < aero.configuration_count(); ++i) {
+        names += (i ? ", " : "") + aero.configuration_name(i);
+        if (aero.configuration_name(i) == o->configuration) found = i;
+      }
+      if (found < 0) {
+        std::cerr << "fdibench trim: --configuration " << o->configuration << ": expected one of " << names << "\n";
+        return kExitUsage;
+      }
+      rq.configuration = found;
+    }
     const TrimResult r = trim(aircraft, env, rq);
+    const std::string configuration = aircraft.aero().configuration_name(static_cast<int>(rq.configuration));
     if (o->json) {
-      nlohmann::json j = to_json(params, r, *o, env);
+      nlohmann::json j = to_json(params, r, *o, env, configuration);
       if (o->modes) j["modes"] = modes_json(aircraft, env, r);
       std::cout << j.dump(2) << '\n';
     } else {
-      print_text(params, r, *o);
+      print_text(params, r, *o, configuration);
       if (o->modes) print_modes(modes_json(aircraft, env, r));
     }
     return kExitOk;
