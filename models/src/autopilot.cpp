@@ -120,6 +120,7 @@ Autopilot::Autopilot(const Aircraft& ac, const Environment& env, const TrimResul
   wind_ = env.wind;
   plan_path(trim);
   schedule_effectiveness(ac, env, trim, configuration);
+  if (!configuration.changes.empty()) aero_ = make_aero_model(ac.params().aero);
 
   plan_manoeuvres(ac, trim);
 }
@@ -523,11 +524,36 @@ double Autopilot::pitch_loop(double t, double hint, const TruthSample& s, const 
       (e.pitch_per_alpha * (k.air.alpha - trim_truth_.alpha) +
        e.pitch_per_pitch_rate * speed_ref_ / k.V * (k.rates.y() - trim_rates_.y())) * k.qbar_ratio +
       e.pitch_per_thrust * thrust_excess;
-  const double elevator = x[as::kElevator] + (q_dot - natural_q_dot) / b_pitch;
+  double elevator = x[as::kElevator] + (q_dot - natural_q_dot) / b_pitch;
+  // The flaps move the moment at every alpha: carried at once, like the stiffness, not left to the
+  // integrator (a 20 s flap retraction in the 250 kt climb otherwise pitched the aircraft into a
+  // dive: the clean configuration trims with ~6 deg less elevator than flaps 20 there).
+  if (aero_ && s.configuration != trim_commands_.configuration) elevator += configuration_elevator(s, k, elevator);
   xdot[as::kElevator] =
       -k_pitch * pe.integrand / b_pitch +
       clipped(elevator + extra.surfaces.elevator, elevator_.min_rad, elevator_.max_rad) / p_.anti_windup_time_s;
   return elevator;
+}
+
+double Autopilot::configuration_elevator(const TruthSample& s, const LawPoint& k, double elevator) const {
+  // At the mean air's alpha (the law flies relative to it), the present Mach and elevator: the
+  // pitching-moment coefficient of the present configuration against the trim's, over its
+  // elevator derivative there (central difference, +-0.5 deg).
+  AeroInput in;
+  in.alpha = k.air.alpha;
+  in.tas = k.V;
+  in.mach = s.mach;
+  in.surfaces.elevator = elevator;
+  in.configuration = trim_commands_.configuration;
+  const double cm_trim_configuration = aero_->coefficients(in).moment_body.y();
+  in.configuration = s.configuration;
+  const double cm_now = aero_->coefficients(in).moment_body.y();
+  constexpr double kStep = 0.5 * kDegToRad;
+  in.surfaces.elevator = elevator + kStep;
+  const double cm_up = aero_->coefficients(in).moment_body.y();
+  in.surfaces.elevator = elevator - kStep;
+  const double cm_per_elevator = (cm_up - aero_->coefficients(in).moment_body.y()) / (2.0 * kStep);
+  return -(cm_now - cm_trim_configuration) / cm_per_elevator;
 }
 
 // ---- Roll and yaw: bank and sideslip commands with their rates, blended the same way.

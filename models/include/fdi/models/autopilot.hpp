@@ -41,6 +41,7 @@
 // chooses them so that the commands at the trim are the trim commands, and every reference is the
 // trim's own, so the trimmed flight is an equilibrium of the closed loop.
 #include <span>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -217,8 +218,15 @@ class Autopilot final : public CommandSource {
   PathTarget segment_target(const PathSegment& seg, const TruthSample& s, double tas_mean,
                             double pitch_speed_integral) const;
 
+  // The elevator that carries the flaps' own pitching moment while the configuration is away
+  // from the trim's: 0 at the trim's configuration.
+  double configuration_elevator(const TruthSample& s, const LawPoint& k, double elevator) const;
+
   AutopilotParams p_;
   ControlEffectiveness eff_;  // at the trim
+  // The law's own copy of the aircraft's aerodynamics, for the flaps' pitching moment; only for
+  // a flight that moves the flap lever.
+  std::shared_ptr<const AeroModel> aero_;
   // The law's normalisation by Mach: eff_ alone, or with points along a speed schedule.
   std::vector<EffectivenessSchedule> eff_schedules_;  // lowest_configuration_ upwards
   int lowest_configuration_ = 0, trim_configuration_ = 0, configuration_count_ = 1;
