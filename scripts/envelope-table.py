@@ -3,7 +3,9 @@
 
 Usage: fdibench report out/envelope.db --by flight --format csv | scripts/envelope-table.py
 
-One row per estimator and flight: the fault-free runs with a false alarm, the timely detection and
+One row per estimator and flight: the fault-free runs with a false alarm and with a model failure
+(the estimator's own verdict that its model, not the sensors, is wrong; "—" for a database that
+does not record them), the timely detection and
 the isolation (%) of Van Eykeren & Chu's cases 1-6, their median DTP ((t_detect - t_onset) / t_max), and the
 detection of Alcalay et al.'s seven isolated faults. Standard library only.
 """
@@ -32,15 +34,17 @@ def main():
     table = {(r["estimator"], r["flight"], r["fault_case"]): r for r in rows}
     estimators = list(dict.fromkeys(r["estimator"] for r in rows))
     flights = list(dict.fromkeys(r["flight"] for r in rows))
-    print("| estimator | flight | fault-free runs with a false alarm | detection % cases 1-6 | isolation % cases 1-6 "
-          "| DTP median cases 1-6 | detection % α bias, α drift, Ps bias, Ps drift, Pt bias, Pt drift, Tt bias |")
-    print("|---|---|---:|---|---|---|---|")
+    print("| estimator | flight | fault-free runs with a false alarm | with a model failure | detection % cases 1-6 "
+          "| isolation % cases 1-6 | DTP median cases 1-6 "
+          "| detection % α bias, α drift, Ps bias, Ps drift, Pt bias, Pt drift, Tt bias |")
+    print("|---|---|---:|---:|---|---|---|---|")
     for e in estimators:
         for f in flights:
             free = table.get((e, f, "fault-free"))
             fa = f"{free['false_alarms']} of {free['runs']}" if free else "—"
+            mf = f"{free['model_failures']} of {free['runs']}" if free and free.get("model_failures", "") != "" else "—"
             get = lambda c: table.get((e, f, c))
-            print(f"| {e} | {f} | {fa} | {' / '.join(pct(get(c), 'detection_pct') for c in CASES)} | "
+            print(f"| {e} | {f} | {fa} | {mf} | {' / '.join(pct(get(c), 'detection_pct') for c in CASES)} | "
                   f"{' / '.join(pct(get(c), 'isolation_pct') for c in CASES)} | "
                   f"{' / '.join(seconds(get(c)) for c in CASES)} | "
                   f"{' / '.join(pct(get(c), 'detection_pct') for c in ALCALAY)} |")

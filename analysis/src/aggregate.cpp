@@ -21,6 +21,8 @@ void count(TableRow& row, std::vector<double>& dtps, const RunRecord& r) {
   ++row.runs;
   row.flight_hours += r.flight_time_s / 3600.0;
   if (o.false_alarm) ++row.false_alarms;
+  if (!o.model_failure_recorded) ++row.model_failures_unrecorded;
+  else if (o.model_failure) ++row.model_failures;
   row.false_alarm_sensors += o.false_alarm_sensors;
   if (!o.exact) ++row.inexact;
   if (row.fault_free) return;

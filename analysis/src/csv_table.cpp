@@ -16,7 +16,7 @@ struct CsvColumn {
   std::string (*cell)(const TableRow&);
 };
 
-const std::array<CsvColumn, 17> kColumns{{
+const std::array<CsvColumn, 18> kColumns{{
     {"fault_case", [](const TableRow& r) { return csv_field(r.fault_case); }},
     {"estimator", [](const TableRow& r) { return csv_field(r.estimator); }},
     {"runs", [](const TableRow& r) { return count(r.runs); }},
@@ -33,6 +33,8 @@ const std::array<CsvColumn, 17> kColumns{{
     {"late", [](const TableRow& r) { return count(r.late); }},
     {"false_alarms", [](const TableRow& r) { return count(r.false_alarms); }},
     {"false_alarms_per_flight_hour", [](const TableRow& r) { return format_exact(r.false_alarms_per_flight_hour); }},
+    {"model_failures",
+     [](const TableRow& r) { return r.model_failures_unrecorded > 0 ? std::string() : count(r.model_failures); }},
     {"isolation_pct", [](const TableRow& r) { return format_exact(r.isolation_pct); }},
 }};
 

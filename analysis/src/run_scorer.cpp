@@ -125,6 +125,7 @@ ErrorStats RunScorer::ErrorAccumulator::stats() const {
 void RunScorer::score_estimate(double t, const ChannelEstimate& estimate, const ChannelValues& truth) {
   const int c = static_cast<int>(estimate.channel);
   if (c < 0 || c >= kChannelCount) return;
+  if (estimate.model_failure && std::isnan(t_model_failure_s_)) t_model_failure_s_ = t;
   if (!channel_seen_[c]) {
     channel_seen_[c] = true;
     channel_order_[channels_seen_++] = c;
@@ -170,6 +171,8 @@ RunScore RunScorer::finish() const {
   }
   r.untracked_statuses = untracked_statuses_;
   r.outcome = combine_sensor_events(events, context_);
+  r.outcome.model_failure = !std::isnan(t_model_failure_s_);
+  r.outcome.t_model_failure_s = t_model_failure_s_;
 
   r.estimation.reserve(static_cast<std::size_t>(channels_seen_));
   for (int i = 0; i < channels_seen_; ++i) {

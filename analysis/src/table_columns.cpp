@@ -16,7 +16,7 @@ constexpr int kPercentDecimals = 1;
 std::string pct(double x, std::string_view missing) { return format_fixed(x, kPercentDecimals, missing); }
 std::string dtp(double x, std::string_view missing) { return format_significant(x, kDtpDigits, missing); }
 
-const std::array<TextColumn, 15> kColumns{{
+const std::array<TextColumn, 16> kColumns{{
     {"#", [](const TableRow& r, std::string_view) { return r.fault_case; }, true},
     {"Detection (%)", [](const TableRow& r, std::string_view m) { return pct(r.detection_pct, m); }},
     {"DTP mean", [](const TableRow& r, std::string_view m) { return dtp(r.dtp.mean, m); }},
@@ -34,6 +34,10 @@ const std::array<TextColumn, 15> kColumns{{
     {"False alarms", [](const TableRow& r, std::string_view) { return fmt::format("{}", r.false_alarms); }},
     {"False alarms per flight hour",
      [](const TableRow& r, std::string_view m) { return format_significant(r.false_alarms_per_flight_hour, 2, m); }},
+    {"Model failures",
+     [](const TableRow& r, std::string_view m) {
+       return r.model_failures_unrecorded > 0 ? std::string(m) : fmt::format("{}", r.model_failures);
+     }},
     {"Isolation (%)", [](const TableRow& r, std::string_view m) { return pct(r.isolation_pct, m); }},
     {"Runs", [](const TableRow& r, std::string_view) { return fmt::format("{}", r.runs); }},
     {"Failed", [](const TableRow& r, std::string_view) { return fmt::format("{}", r.failed); }},

@@ -55,7 +55,12 @@ RunOutcome outcome_at_threshold(const RunScore& score, double threshold) {
     const bool faulty = (score.faulty_signals & signal_bit(tr.signal)) != 0;
     events.push_back(sensor_events_at(tr, faulty, threshold));
   }
-  return combine_sensor_events(events, {score.faulty_signals, score.t_onset_s, score.t_max_s});
+  RunOutcome o = combine_sensor_events(events, {score.faulty_signals, score.t_onset_s, score.t_max_s});
+  // The model failure is the estimator's own verdict at its own threshold (run_outcome.hpp).
+  o.model_failure = score.outcome.model_failure;
+  o.t_model_failure_s = score.outcome.t_model_failure_s;
+  o.model_failure_recorded = score.outcome.model_failure_recorded;
+  return o;
 }
 
 std::vector<RunOutcome> threshold_sweep(std::span<const RunScore> scores, double threshold) {

@@ -35,6 +35,26 @@ RunOutcome false_alarm(RunOutcome o, int sensors) {
   return o;
 }
 
+// Runs with a model failure are counted in their own column; a row with a run whose database did
+// not record them cannot say how many (the table prints no number).
+TEST(Aggregate, CountsModelFailuresAndKnowsWhenTheyWereNotRecorded) {
+  RunOutcome failure;
+  failure.model_failure = true;
+  failure.t_model_failure_s = 12.0;
+  RunOutcome unrecorded;
+  unrecorded.model_failure_recorded = false;
+  const std::vector<RunRecord> runs = {{"fault-free", "wind", false, failure, 60.0},
+                                       {"fault-free", "wind", false, RunOutcome{}, 60.0},
+                                       {"fault-free", "wind", false, failure, 60.0},
+                                       {"fault-free", "aekf", false, unrecorded, 60.0}};
+  const std::vector<TableRow> rows = aggregate(runs);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].model_failures, 2);
+  EXPECT_EQ(rows[0].model_failures_unrecorded, 0);
+  EXPECT_EQ(rows[0].false_alarms, 0);  // a model failure is not a false alarm
+  EXPECT_EQ(rows[1].model_failures_unrecorded, 1);
+}
+
 TEST(Aggregate, CountsEveryColumnOfAFaultCase) {
   std::vector<RunRecord> runs;
   const std::vector<double> dtps = {0.10, 0.30, 0.20, 1.40, 0.25};  // one late

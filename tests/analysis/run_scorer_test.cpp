@@ -44,6 +44,34 @@ TEST(RunScorer, DetectionAfterOnsetGivesItsTimeAndDtp) {
   EXPECT_TRUE(o.exact);
 }
 
+// A model failure (every vane beyond T at once, the estimator's own verdict) is an outcome of its
+// own: its first time is kept, and with no flag it is neither a detection nor a false alarm.
+TEST(RunScorer, AModelFailureIsItsOwnOutcome) {
+  RunScorer scorer(truth_of({}, kOnset, kTmax));
+  const ChannelValues none = test::no_truth();
+  for (int k = 0; k < kSteps; ++k) {
+    EstimatorOutput out;
+    out.t = script_time(k);
+    out.sensor_count = 3;
+    for (int i = 0; i < 3; ++i) out.sensors[i].signal = kAlphas[static_cast<size_t>(i)];
+    out.estimate_count = 1;
+    out.estimates[0].channel = Channel::alpha;
+    out.estimates[0].model_failure = k >= 40 && k < 48;  // 10-12 s
+    scorer.step(out, none);
+  }
+  const RunOutcome o = scorer.finish().outcome;
+  EXPECT_TRUE(o.fault_free);
+  EXPECT_TRUE(o.model_failure);
+  EXPECT_EQ(o.t_model_failure_s, script_time(40));
+  EXPECT_TRUE(o.model_failure_recorded);
+  EXPECT_FALSE(o.false_alarm);
+  EXPECT_FALSE(o.detected);
+  // Without one: no model failure, no time.
+  const RunOutcome quiet = score_flags(truth_of({}, kOnset, kTmax), kAlphas, kSteps, [](int, int) { return false; }).outcome;
+  EXPECT_FALSE(quiet.model_failure);
+  EXPECT_TRUE(std::isnan(quiet.t_model_failure_s));
+}
+
 TEST(RunScorer, FlagAtTheOnsetStepIsADetectionWithZeroDtp) {
   const RunScore r = score_flags(truth_of({a1}, kOnset, kTmax), kAlphas, kSteps,
                                  [&](int s, int j) { return s == a1 && latched(j, kOnsetStep); });

@@ -66,6 +66,7 @@ std::vector<std::string> text_cells(const TableRow& r, std::string_view missing)
           std::to_string(r.late),
           std::to_string(r.false_alarms),
           format_significant(r.false_alarms_per_flight_hour, 2, missing),
+          std::to_string(r.model_failures),
           pct(r.isolation_pct),
           std::to_string(r.runs),
           std::to_string(r.failed)};
@@ -106,7 +107,7 @@ TEST(TablesByFlight, EveryFormatLeadsWithTheFlight) {
   EXPECT_EQ(json[1]["fault_case"], "case-3");
 
   const std::string latex = latex_table(rows);
-  EXPECT_NE(latex.find("\\begin{tabular}{llrrrrrrrrrrrrrr}"), std::string::npos) << latex;
+  EXPECT_NE(latex.find("\\begin{tabular}{llrrrrrrrrrrrrrrr}"), std::string::npos) << latex;
   EXPECT_NE(latex.find("Flight & \\# & Detection"), std::string::npos) << latex;
 }
 
@@ -138,9 +139,9 @@ TEST(MarkdownTable, OneBlockPerEstimatorStartingWithTable2Columns) {
   const std::vector<std::string> lines = lines_of(markdown_table(rows));
   const std::string header =
       "| # | Detection (%) | DTP mean | DTP max | DTP min | DTP median | DTP p95 | Detection 95 % CI (%) | "
-      "Missed | Late | False alarms | False alarms per flight hour | Isolation (%) | Runs | Failed |";
+      "Missed | Late | False alarms | False alarms per flight hour | Model failures | Isolation (%) | Runs | Failed |";
   std::string rule = "|---|";
-  for (int i = 1; i < 15; ++i) rule += "---:|";
+  for (int i = 1; i < 16; ++i) rule += "---:|";
   const auto row_line = [](const TableRow& r, bool escape_pipe) {
     std::string s = "|";
     for (std::string c : text_cells(r, "—")) {
@@ -162,15 +163,16 @@ TEST(CsvTable, EveryColumnAtFullPrecision) {
   ASSERT_EQ(lines.size(), rows.size() + 1);
   EXPECT_EQ(lines[0],
             "fault_case,estimator,runs,failed,detection_pct,detection_ci_low,detection_ci_high,dtp_mean,dtp_max,"
-            "dtp_min,dtp_median,dtp_p95,missed,late,false_alarms,false_alarms_per_flight_hour,isolation_pct");
+            "dtp_min,dtp_median,dtp_p95,missed,late,false_alarms,false_alarms_per_flight_hour,model_failures,"
+            "isolation_pct");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const TableRow& r = rows[i];
     const auto x = [](double v) { return format_exact(v); };
     const std::string expected = fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.fault_case, r.estimator, r.runs, r.failed,
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.fault_case, r.estimator, r.runs, r.failed,
         x(r.detection_pct), x(r.detection_ci_low), x(r.detection_ci_high), x(r.dtp.mean), x(r.dtp.max),
         x(r.dtp.min), x(r.dtp.median), x(r.dtp.p95), r.missed, r.late, r.false_alarms,
-        x(r.false_alarms_per_flight_hour), x(r.isolation_pct));
+        x(r.false_alarms_per_flight_hour), r.model_failures, x(r.isolation_pct));
     EXPECT_EQ(lines[i + 1], expected);
   }
   // Full precision: the text reads back to the very same doubles.
@@ -209,17 +211,18 @@ TEST(LatexTable, OneTabularWithABlockPerEstimatorAndEscapedText) {
   };
   const std::vector<std::string> expected = {
       "% fdibench report (needs \\usepackage{booktabs})",
-      "\\begin{tabular}{l" + std::string(14, 'r') + "}",
+      "\\begin{tabular}{l" + std::string(15, 'r') + "}",
       "\\toprule",
       "\\# & Detection (\\%) & DTP mean & DTP max & DTP min & DTP median & DTP p95 & Detection 95 \\% CI (\\%) & "
-      "Missed & Late & False alarms & False alarms per flight hour & Isolation (\\%) & Runs & Failed \\\\",
+      "Missed & Late & False alarms & False alarms per flight hour & Model failures & Isolation (\\%) & Runs & Failed "
+      "\\\\",
       "\\midrule",
-      "\\multicolumn{15}{l}{\\textbf{aekf}} \\\\",
+      "\\multicolumn{16}{l}{\\textbf{aekf}} \\\\",
       row_line(rows[0]),
       row_line(rows[1]),
       row_line(rows[2]),
       "\\midrule",
-      "\\multicolumn{15}{l}{\\textbf{voter\\textbar{}median}} \\\\",
+      "\\multicolumn{16}{l}{\\textbf{voter\\textbar{}median}} \\\\",
       row_line(rows[3]),
       "\\bottomrule",
       "\\end{tabular}"};

@@ -57,7 +57,9 @@ std::string score_to_json(const RunScore& s) {
                   {"false_alarm_sensors", o.false_alarm_sensors},
                   {"isolated_signals", o.isolated_signals},
                   {"isolation_correct", o.isolation_correct},
-                  {"exact", o.exact}};
+                  {"exact", o.exact},
+                  {"model_failure", o.model_failure},
+                  {"t_model_failure_s", num(o.t_model_failure_s)}};
   j["t_start_s"] = num(s.t_start_s);
   j["t_end_s"] = num(s.t_end_s);
   j["steps"] = s.steps;
@@ -106,6 +108,12 @@ RunScore score_from_json(const std::string& text) {
     s.outcome.isolated_signals = o.at("isolated_signals").get<SignalMask>();
     s.outcome.isolation_correct = o.at("isolation_correct").get<bool>();
     s.outcome.exact = o.at("exact").get<bool>();
+    // Written since the model failure became an outcome; an older database does not know.
+    s.outcome.model_failure_recorded = o.contains("model_failure");
+    if (s.outcome.model_failure_recorded) {
+      s.outcome.model_failure = o.at("model_failure").get<bool>();
+      s.outcome.t_model_failure_s = num(o.at("t_model_failure_s"));
+    }
     s.t_start_s = num(j.at("t_start_s"));
     s.t_end_s = num(j.at("t_end_s"));
     s.steps = j.at("steps").get<long>();

@@ -45,6 +45,8 @@ struct TableRow {
   double isolation_pct = kNaN;
   // Every row.
   int false_alarms = 0;         // runs with at least one false alarm
+  int model_failures = 0;       // runs where the estimator reported its model failed
+  int model_failures_unrecorded = 0;  // runs read from a database that does not record them
   int false_alarm_sensors = 0;  // sensors flagged while healthy, summed over the runs
   double flight_hours = 0.0;
   double false_alarms_per_flight_hour = kNaN;  // fault-free row: false_alarm_sensors / flight_hours

@@ -23,6 +23,13 @@ struct RunOutcome {
   // isolated_signals == the faulty signals it monitors, and every fault monitored (itself or
   // through a signal computed from it: signal_effects.hpp)
   bool isolation_correct = false;
+  // The estimator said its model failed (ChannelEstimate::model_failure: every admitted sensor of
+  // a channel beyond its threshold at once, the model wrong rather than three faults): an outcome
+  // of its own, neither a detection nor a false alarm. The estimator's verdict at its own
+  // threshold: a threshold sweep keeps it. Not recorded by databases written before it existed.
+  bool model_failure = false;
+  double t_model_failure_s = kNaN;  // its first report
+  bool model_failure_recorded = true;
   // False only for a threshold sweep whose stored record lists stop before the answer: then
   // t_detect_s, dtp and t_false_alarm_s are lower bounds, and `late` is set only when the bound
   // already says so; every other field stays exact.

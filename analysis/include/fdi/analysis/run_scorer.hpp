@@ -86,6 +86,7 @@ class RunScorer {
   std::array<bool, kChannelCount> channel_seen_{};
 
   double t_start_s_ = kNaN;
+  double t_model_failure_s_ = kNaN;  // the first step an estimate reported its model failed
   double t_end_s_ = kNaN;
   long steps_ = 0;
 };
