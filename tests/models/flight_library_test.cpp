@@ -160,6 +160,27 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
   EXPECT_GT(h.beta_max, 1.0);  // moderate turbulence at low altitude is felt
 }
 
+// The descent through the westerly jet's gradient: 1 500 ft/min at 300 kt CAS, the 25-degree turn
+// flown in the gradient (measured: 20 000 -> 14 426 ft in 240 s, bank 26.0 deg at most, CAS 293-306
+// kt after the first 30 s).
+TEST(FlightLibrary, DescentFliesThroughTheWindGradientWithATurn) {
+  double cas_min = 1e9, cas_max = 0.0, wind_first = 0.0, wind_last = 0.0;
+  bool first = true;
+  const Headline h = fly("descent", [&](const TruthSample& s) {
+    if (first) wind_first = s.wind_ned_mps.y();
+    first = false;
+    wind_last = s.wind_ned_mps.y();
+    if (s.t > 30.0) cas_min = std::min(cas_min, s.cas_mps / kKtToMps), cas_max = std::max(cas_max, s.cas_mps / kKtToMps);
+  });
+  EXPECT_LT(h.h_last - h.h_first, -1500.0);  // 7.62 m/s for 230 s: 1 750 m
+  EXPECT_GT(h.h_last - h.h_first, -1900.0);
+  EXPECT_GT(h.phi_max, 24.0);
+  EXPECT_LT(h.phi_max, 28.0);
+  EXPECT_GT(wind_first - wind_last, 5.0);  // the gradient crossed, gusts and all
+  EXPECT_GT(cas_min, 288.0);
+  EXPECT_LT(cas_max, 312.0);
+}
+
 TEST(FlightLibrary, ApproachAndRcamManoeuvresRunWithTheIdentity) {
   const Headline a = fly("approach");
   EXPECT_GT(a.beta_max, 0.3);
