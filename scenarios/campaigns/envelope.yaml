@@ -6,11 +6,12 @@
 # reference: scenarios/estimators/envelope.yaml). `fdibench report DB --by flight` gives
 # its per-flight table: pooled over flights, a failure in one phase of flight hides.
 #
-# Not yet in it (issue 15, section 1): a descent through a wind gradient with a turn, and an
-# approach with flaps, gear and a go-around; the B747 model has no flap or gear configuration yet.
+# Not yet in it (issue 15, section 1): an approach with flaps, gear and a go-around; the B747
+# model on main has no flap or gear configuration yet (README, Status).
 # The onset is one distribution for every flight (the campaign format disperses over all flights):
 # U(5, 80) s puts it before, during and after each manoeuvre (pitch-up at 10 s, sideslip 10-25 s,
-# the turn from 20 s, the take-off's thrust reduction at 40 s).
+# the turn from 20 s, the take-off's thrust reduction at 40 s, the descent's turn from 60 s in the
+# wind gradient).
 name: envelope
 seed: 20261221
 flights:
@@ -20,6 +21,7 @@ flights:
   - {name: sideslip, file: ../flights/sideslip.yaml}
   - {name: climb-turn, file: ../flights/climb-turn.yaml}
   - {name: takeoff-climb, file: ../flights/takeoff-climb.yaml}
+  - {name: descent, file: ../flights/descent.yaml}
 sensors: ../sensors/default.yaml
 estimators: ../estimators/envelope.yaml
 dispersions:
