@@ -54,14 +54,16 @@ void KinematicSlots::reset() {
 double KinematicSlots::slot_variance(int slot, const MeasurementFrame& frame, const KinematicState& x) {
   const KinematicSlot& s = slots_[slot];
   if (s.channel == Channel::vtas) {
-    // The operating point of the unit's speed computation, robust to one faulty probe.
-    const double ps = channel_median(frame, Channel::ps), pt = channel_median(frame, Channel::pt),
-                 tt = channel_median(frame, Channel::tt);
-    // The flight condition changes slowly against the 1 s between evaluations.
-    if (!(frame.t - vtas_r_t_ < 1.0) && std::isfinite(ps) && std::isfinite(pt) && std::isfinite(tt) && pt > ps &&
-        ps > 0.0 && tt > 0.0) {
-      vtas_r_ = vtas_variance(budget_, ps, pt, tt);
-      vtas_r_t_ = frame.t;
+    // The flight condition changes slowly against the 1 s between evaluations: the operating
+    // point of the unit's speed computation (medians: robust to one faulty probe) is only read
+    // when the variance is due.
+    if (!(frame.t - vtas_r_t_ < 1.0)) {
+      const double ps = channel_median(frame, Channel::ps), pt = channel_median(frame, Channel::pt),
+                   tt = channel_median(frame, Channel::tt);
+      if (std::isfinite(ps) && std::isfinite(pt) && std::isfinite(tt) && pt > ps && ps > 0.0 && tt > 0.0) {
+        vtas_r_ = vtas_variance(budget_, ps, pt, tt);
+        vtas_r_t_ = frame.t;
+      }
     }
     return std::isfinite(vtas_r_) ? vtas_r_ : vtas_variance(budget_, 23842.0, 36000.0, 248.0);
   }
