@@ -34,7 +34,7 @@ const std::array<CsvColumn, 18> kColumns{{
     {"false_alarms", [](const TableRow& r) { return count(r.false_alarms); }},
     {"false_alarms_per_flight_hour", [](const TableRow& r) { return format_exact(r.false_alarms_per_flight_hour); }},
     {"model_failures",
-     [](const TableRow& r) { return r.model_failures_unrecorded > 0 ? std::string() : count(r.model_failures); }},
+     [](const TableRow& r) { return r.model_failures_known() ? count(r.model_failures) : std::string(); }},
     {"isolation_pct", [](const TableRow& r) { return format_exact(r.isolation_pct); }},
 }};
 

@@ -36,7 +36,7 @@ const std::array<TextColumn, 16> kColumns{{
      [](const TableRow& r, std::string_view m) { return format_significant(r.false_alarms_per_flight_hour, 2, m); }},
     {"Model failures",
      [](const TableRow& r, std::string_view m) {
-       return r.model_failures_unrecorded > 0 ? std::string(m) : fmt::format("{}", r.model_failures);
+       return r.model_failures_known() ? fmt::format("{}", r.model_failures) : std::string(m);
      }},
     {"Isolation (%)", [](const TableRow& r, std::string_view m) { return pct(r.isolation_pct, m); }},
     {"Runs", [](const TableRow& r, std::string_view) { return fmt::format("{}", r.runs); }},

@@ -47,6 +47,8 @@ struct TableRow {
   int false_alarms = 0;         // runs with at least one false alarm
   int model_failures = 0;       // runs where the estimator reported its model failed
   int model_failures_unrecorded = 0;  // runs read from a database that does not record them
+  // Every run of the row recorded its model failures: the count means something.
+  bool model_failures_known() const { return model_failures_unrecorded == 0; }
   int false_alarm_sensors = 0;  // sensors flagged while healthy, summed over the runs
   double flight_hours = 0.0;
   double false_alarms_per_flight_hour = kNaN;  // fault-free row: false_alarm_sensors / flight_hours
