@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fdi/models/lateral_allocation.hpp"
 #include "fdi/models/mean_air_motion.hpp"
 
 namespace fdi {
@@ -553,14 +554,15 @@ void Autopilot::lateral_loop(double t, double hint, const TruthSample& s, const 
                                   k.qbar_ratio;
   const Eigen::Vector2d surf = k.lateral_inverse * ((accel - natural) / k.qbar_ratio);
   const Eigen::Vector2d surf_rate = k.lateral_inverse * integral / k.qbar_ratio;
-  c.surfaces.aileron = x[as::kAileron] + surf.x();
-  c.surfaces.rudder = x[as::kRudder] + surf.y();
-  xdot[as::kAileron] =
-      surf_rate.x() + clipped(c.surfaces.aileron + extra.surfaces.aileron, aileron_.min_rad, aileron_.max_rad) /
-                          p_.anti_windup_time_s;
-  xdot[as::kRudder] =
-      surf_rate.y() +
-      clipped(c.surfaces.rudder + extra.surfaces.rudder, rudder_.min_rad, rudder_.max_rad) / p_.anti_windup_time_s;
+  // A surface on its stop takes the other's share with it (lateral_allocation.hpp).
+  const LateralAtStops at = lateral_at_stops(
+      e.lateral, Eigen::Vector2d(x[as::kAileron], x[as::kRudder]) + surf,
+      Eigen::Vector2d(extra.surfaces.aileron, extra.surfaces.rudder),
+      Eigen::Vector2d(aileron_.min_rad, rudder_.min_rad), Eigen::Vector2d(aileron_.max_rad, rudder_.max_rad));
+  c.surfaces.aileron = at.command.x();
+  c.surfaces.rudder = at.command.y();
+  xdot[as::kAileron] = surf_rate.x() + at.clipped.x() / p_.anti_windup_time_s;
+  xdot[as::kRudder] = surf_rate.y() + at.clipped.y() / p_.anti_windup_time_s;
   xdot[as::kHeading] = p_.heading_hold ? lc.heading_ref_rate : 0.0;
 }
 
