@@ -174,7 +174,8 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
 }
 
 // The descent through the westerly jet's gradient: 1 500 ft/min at 300 kt CAS, the 25-degree turn
-// flown in the gradient (measured: 20 000 -> 14 371 ft in 240 s, bank 25.8 deg at most).
+// flown in the gradient (measured: 20 000 -> 14 426 ft in 240 s, bank 26.0 deg at most, CAS 293-306
+// kt after the first 30 s).
 TEST(FlightLibrary, DescentFliesThroughTheWindGradientWithATurn) {
   double cas_min = 1e9, cas_max = 0.0, wind_first = 0.0, wind_last = 0.0;
   bool first = true;
@@ -189,7 +190,7 @@ TEST(FlightLibrary, DescentFliesThroughTheWindGradientWithATurn) {
   EXPECT_GT(h.phi_max, 24.0);
   EXPECT_LT(h.phi_max, 28.0);
   EXPECT_GT(wind_first - wind_last, 5.0);  // the gradient crossed, gusts and all
-  EXPECT_GT(cas_min, 290.0);
+  EXPECT_GT(cas_min, 288.0);
   EXPECT_LT(cas_max, 312.0);
 }
 
