@@ -174,8 +174,8 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
 }
 
 // The descent through the westerly jet's gradient: 1 500 ft/min at 300 kt CAS, the 25-degree turn
-// flown in the gradient (measured: 20 000 -> 14 426 ft in 240 s, bank 26.0 deg at most, CAS 293-306
-// kt after the first 30 s).
+// flown in the gradient (measured: 20 000 -> 14 372 ft in 240 s, bank 26.0 deg at most, CAS 293-306
+// kt after the first 30 s; 14 426 ft before the configuration work).
 TEST(FlightLibrary, DescentFliesThroughTheWindGradientWithATurn) {
   double cas_min = 1e9, cas_max = 0.0, wind_first = 0.0, wind_last = 0.0;
   bool first = true;
