@@ -173,6 +173,42 @@ TEST(FlightLibrary, TakeoffClimbFliesTheAirlinersProfileToCruise) {
   EXPECT_GT(h.beta_max, 1.0);  // moderate turbulence at low altitude is felt
 }
 
+// The flap retraction of the take-off climb in calm air, at the aft CG where it is hardest
+// (32 % MAC, 262 t): the clean configuration trims with several degrees less elevator than flaps
+// 20 at 230 kt, and the flaps travel for 20 s. The elevator carries the flaps' moment as they move
+// (Autopilot::configuration_elevator) instead of leaving it to the pitch integrator. Measured over
+// the travel and the 40 s after it: CAS at most 252.6 kt with it, 259.2 kt without (the nose drops
+// while the integrator catches up, and the speed runs past the schedule's 250 kt; in moderate
+// turbulence that became a dive, a 190 m/s overspeed and a zoom past the stall); the climb goes on
+// in both (pitch attitude at least 3.9 deg, vertical speed at least 5.9 m/s).
+TEST(FlightLibrary, TakeoffFlapRetractionKeepsTheSpeedSchedule) {
+  FlightSpec spec = load_flight_file(test::source_path("scenarios/flights/takeoff-climb.yaml"));
+  spec.turbulence.reset();
+  spec.duration_s = 200.0;
+  spec.aircraft.mass_kg = 262000.0;
+  spec.aircraft.cg_struct_m.x() = 0.32 * 8.32409;  // 32 % of b747.yaml's chord aft of its origin
+  PreparedFlight f = prepare_flight(spec);
+  double t_lever = -1.0, theta_min = 1e9, cas_max = 0.0, h_dot_min = 1e9;
+  TruthSample prev;
+  bool first = true;
+  const auto err = simulate(f.setup, [&](const TruthSample& s) {
+    if (!first && t_lever < 0 && s.configuration < prev.configuration) t_lever = s.t;
+    if (t_lever > 0 && s.t < t_lever + 60.0) {
+      theta_min = std::min(theta_min, s.theta * kRadToDeg);
+      cas_max = std::max(cas_max, s.cas_mps / kKtToMps);
+      h_dot_min = std::min(h_dot_min, -s.v_ned_mps.z());
+    }
+    prev = s;
+    first = false;
+    return true;
+  });
+  ASSERT_FALSE(err) << err->reason;
+  ASSERT_GT(t_lever, 0.0);
+  EXPECT_LT(cas_max, 256.0);
+  EXPECT_GT(theta_min, 2.0);
+  EXPECT_GT(h_dot_min, 2.0);
+}
+
 // The descent through the westerly jet's gradient: 1 500 ft/min at 300 kt CAS, the 25-degree turn
 // flown in the gradient (measured: 20 000 -> 14 372 ft in 240 s, bank 26.0 deg at most, CAS 293-306
 // kt after the first 30 s; 14 426 ft before the configuration work).
