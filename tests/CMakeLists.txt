@@ -71,3 +71,28 @@ set_tests_properties(architecture.arrows_name_an_upward_include PROPERTIES
 add_test(NAME architecture.arrows_fail_on_an_upward_include
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_arrows.sh ${CMAKE_CURRENT_SOURCE_DIR}/architecture/upward-include)
 set_tests_properties(architecture.arrows_fail_on_an_upward_include PROPERTIES WILL_FAIL TRUE)
+
+# bench/compare.sh, the two-commit speed comparison: its summary on a fixture whose medians and
+# per-pair ratios are worked out by hand (A 100, 110, 90 against B 50, 60, 48: medians 100 and
+# 50, ratio 0.5; per pair 0.5, 0.5455, 0.5333), its refusals, and its help.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bench.compare_summary
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/compare_summary.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/data/compare/measurements.tsv --old o --new n)
+set_tests_properties(bench.compare_summary PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\| campaign CPU s \\| 100 \\| 50 \\| 0\\.5 \\| 0\\.5333 \\[0\\.5, 0\\.5455\\] \\| 3 \\|.*\\| only old ns \\| 5 \\| — \\| — \\| only one side measured \\| 0 \\|")
+add_test(NAME bench.compare_summary_names_a_bad_line
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/compare_summary.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/data/compare/bad-side.tsv)
+set_tests_properties(bench.compare_summary_names_a_bad_line PROPERTIES PASS_REGULAR_EXPRESSION
+  "bad-side\\.tsv: line 3: side 'C', expected A \\(OLD\\) or B \\(NEW\\)")
+add_test(NAME bench.compare_refuses_an_unknown_commit
+  COMMAND bash ${PROJECT_SOURCE_DIR}/bench/compare.sh no-such-commit HEAD)
+set_tests_properties(bench.compare_refuses_an_unknown_commit PROPERTIES PASS_REGULAR_EXPRESSION
+  "'no-such-commit' is not a commit of")
+add_test(NAME bench.compare_refuses_a_bad_pair_count
+  COMMAND bash ${PROJECT_SOURCE_DIR}/bench/compare.sh --pairs 0 HEAD HEAD)
+set_tests_properties(bench.compare_refuses_a_bad_pair_count PROPERTIES PASS_REGULAR_EXPRESSION
+  "--pairs must be a positive whole number \\(got '0'\\)")
+add_test(NAME bench.compare_help COMMAND bash ${PROJECT_SOURCE_DIR}/bench/compare.sh --help)
+set_tests_properties(bench.compare_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: bench/compare.sh \\[options\\] OLD NEW")
