@@ -42,9 +42,14 @@ std::string load_error(const std::string& path) {
 const std::vector<BadFaultFile>& bad_files() {
   static const std::vector<BadFaultFile> cases = {
       // Keys: unknown ones with the nearest valid key; a misspelt required key is reported as
-      // missing (required keys are read before the unknown ones are looked for).
+      // missing (required keys are read before the unknown ones are looked for), asking about the
+      // key not read yet that is a typo of it.
       {"key_typo.yaml", ":4:79: faults[0].end: unknown key 'end'; did you mean 'end_s'?"},
-      {"onset_misspelt.yaml", ":4:5: faults[0]: missing key 'onset_s' (expected a number >= 0)"},
+      {"onset_misspelt.yaml",
+       ":4:5: faults[0]: missing key 'onset_s' (expected a number >= 0); is 'onset' on line 4 a misspelling of it?"},
+      {"type_misspelt.yaml",
+       ":4:42: faults[0].type: expected one of oscillation, runaway, extra_noise, bias, drift, "
+       "stuck, spikes, intermittent, loss, scale_factor, found 'biass'; did you mean 'bias'?"},
       // Words and sensors.
       {"unknown_type.yaml",
        ":4:42: faults[0].type: expected one of oscillation, runaway, extra_noise, bias, drift, "

@@ -105,7 +105,7 @@ const std::vector<BadFileCase>& bad_files() {
        "after 3000"},
       {"flight_atmosphere_table_row_key_typo.yaml", Kind::flight,
        ":7:7: air.atmosphere_table[1]: missing key 'baro_correction_m' (expected a number in [-1000, "
-       "1000])"},
+       "1000]); is 'baro_corection_m' on line 7 a misspelling of it?"},
       {"flight_atmosphere_table_offset_out_of_range.yaml", Kind::flight,
        ":6:60: air.atmosphere_table[0].baro_correction_m: expected a number in [-1000, 1000], found "
        "1500"},
@@ -184,7 +184,7 @@ const std::vector<BadFileCase>& bad_files() {
        ":9:3: actuators: missing key 'rudder' (expected a mapping)"},
       // The flap lever.
       {"configuration_unknown_setting.yaml", Kind::flight,
-       ":5:26: configuration.initial: expected one of clean, flaps_20, landing, by_speed, found 'flaps_30'"},
+       ":5:26: configuration.initial: expected one of clean, flaps_20, landing, by_speed, found 'flaps_30'; did you mean 'flaps_20'?"},
       {"configuration_two_triggers.yaml", Kind::flight,
        ":8:32: configuration.changes[0].cas_above_kt: give only one of at_s, cas_above_kt, cas_below_kt, found "
        "at_s, cas_above_kt"},

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 
 #include "fdi/models/constants.hpp"
 
@@ -44,6 +45,21 @@ size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = 1000;
+  for (const auto& k : candidates) {
+    const size_t d = edit_distance(word, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  // A typo: at most two edits, or a third of the word's letters for a long one.
+  if (!best.empty() && best_d <= std::max<size_t>(2, word.size() / 3)) return best;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -116,6 +132,19 @@ void MapDecoder::fail_at(const std::string& key, const std::string& message) con
   fail_at_node(v.IsDefined() ? v : node_, file_, child_path(key), message);
 }
 
+void MapDecoder::missing(const std::string& key, const std::string& expected) const {
+  // A key not read yet that is a typo of the missing one is the likely mistake (`fault_case:` for
+  // fault_cases, `onset:` for onset_s). Asked, not asserted: it may be a valid key that is read
+  // after this one.
+  std::string hint;
+  for (auto it = node_.begin(); it != node_.end() && hint.empty(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (!used_.count(k) && (nearest(key, {k}) || nearest(k, {key})))
+      hint = fmt::format("; is '{}' on line {} a misspelling of it?", k, it->first.Mark().line + 1);
+  }
+  fail(fmt::format("missing key '{}' (expected {}){}", key, expected, hint));
+}
+
 bool MapDecoder::has(const std::string& key) const {
   const YAML::Node& n = node_;
   return static_cast<bool>(n[key]);
@@ -138,7 +167,7 @@ std::string MapDecoder::one_of(const std::vector<std::string>& keys) const {
 
 double MapDecoder::number(const std::string& key, Range r) {
   const YAML::Node v = get(key);
-  if (!v.IsDefined()) fail("missing key '" + key + "' (expected " + r.describe() + ")");
+  if (!v.IsDefined()) missing(key, r.describe());
   double x = 0;
   if (!to_number(v, x)) fail_at(key, "expected " + r.describe() + ", found " + describe(v));
   if (!r.contains(x)) fail_at(key, "expected " + r.describe() + ", found " + v.Scalar());
@@ -160,7 +189,7 @@ double MapDecoder::number_or(const std::string& key, double fallback, Range r) {
 int MapDecoder::integer(const std::string& key, int lo, int hi) {
   const YAML::Node v = get(key);
   const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
-  if (!v.IsDefined()) fail("missing key '" + key + "' (expected " + expected + ")");
+  if (!v.IsDefined()) missing(key, expected);
   double x = 0;
   if (!to_number(v, x)) fail_at(key, "expected " + expected + ", found " + describe(v));
   if (x != std::floor(x) || x < lo || x > hi) fail_at(key, "expected " + expected + ", found " + v.Scalar());
@@ -180,7 +209,7 @@ bool MapDecoder::boolean_or(const std::string& key, bool fallback) {
 
 std::string MapDecoder::string(const std::string& key) {
   const YAML::Node v = get(key);
-  if (!v.IsDefined()) fail("missing key '" + key + "' (expected a string)");
+  if (!v.IsDefined()) missing(key, "a string");
   if (!v.IsScalar() || v.Scalar().empty()) fail_at(key, "expected a string, found " + describe(v));
   return v.Scalar();
 }
@@ -195,10 +224,12 @@ std::string MapDecoder::string_or(const std::string& key, const std::string& fal
 
 std::string MapDecoder::choice(const std::string& key, const std::vector<std::string>& allowed) {
   const YAML::Node v = get(key);
-  if (!v.IsDefined()) fail(fmt::format("missing key '{}' (expected one of {})", key, fmt::join(allowed, ", ")));
+  if (!v.IsDefined()) missing(key, fmt::format("one of {}", fmt::join(allowed, ", ")));
   if (v.IsScalar() && std::find(allowed.begin(), allowed.end(), v.Scalar()) != allowed.end())
     return v.Scalar();
-  fail_at(key, fmt::format("expected one of {}, found {}", fmt::join(allowed, ", "), describe(v)));
+  const auto near = v.IsScalar() ? nearest(v.Scalar(), allowed) : std::nullopt;
+  fail_at(key, fmt::format("expected one of {}, found {}{}", fmt::join(allowed, ", "), describe(v),
+                           near ? "; did you mean '" + *near + "'?" : ""));
 }
 
 std::string MapDecoder::choice_or(const std::string& key, const std::vector<std::string>& allowed,
@@ -212,7 +243,7 @@ std::string MapDecoder::choice_or(const std::string& key, const std::vector<std:
 
 Vec3 MapDecoder::vec3(const std::string& key, Range r) {
   const YAML::Node v = get(key);
-  if (!v.IsDefined()) fail("missing key '" + key + "' (expected a sequence of 3 numbers)");
+  if (!v.IsDefined()) missing(key, "a sequence of 3 numbers");
   if (!v.IsSequence() || v.size() != 3)
     fail_at(key, "expected a sequence of 3 numbers, found " +
                      (v.IsSequence() ? fmt::format("{} values", v.size()) : describe(v)));
@@ -237,7 +268,7 @@ Vec3 MapDecoder::vec3_or(const std::string& key, const Vec3& fallback, Range r) 
 
 MapDecoder MapDecoder::map(const std::string& key) {
   const YAML::Node v = get(key);
-  if (!v.IsDefined()) fail("missing key '" + key + "' (expected a mapping)");
+  if (!v.IsDefined()) missing(key, "a mapping");
   if (!v.IsMap()) fail_at(key, "expected a mapping, found " + describe(v));
   return MapDecoder(v, file_, child_path(key));
 }
@@ -252,7 +283,7 @@ std::optional<MapDecoder> MapDecoder::optional_map(const std::string& key) {
 
 YAML::Node MapDecoder::sequence(const std::string& key) {
   const YAML::Node v = get(key);
-  if (!v.IsDefined()) fail("missing key '" + key + "' (expected a sequence)");
+  if (!v.IsDefined()) missing(key, "a sequence");
   if (!v.IsSequence()) fail_at(key, "expected a sequence, found " + describe(v));
   return v;
 }
@@ -310,16 +341,7 @@ std::vector<double> number_list(const YAML::Node& seq, const std::string& file, 
 }
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates, const std::string& noun) {
-  std::string best;
-  size_t best_d = 1000;
-  for (const auto& k : candidates) {
-    const size_t d = edit_distance(word, k);
-    if (d < best_d) {
-      best_d = d;
-      best = k;
-    }
-  }
-  if (!best.empty() && best_d <= std::max<size_t>(2, word.size() / 3)) return "; did you mean '" + best + "'?";
+  if (const auto best = nearest(word, candidates)) return "; did you mean '" + *best + "'?";
   if (!candidates.empty()) return fmt::format("; valid {}: {}", noun, fmt::join(candidates, ", "));
   return "";
 }

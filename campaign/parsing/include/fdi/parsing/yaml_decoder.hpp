@@ -76,6 +76,9 @@ class MapDecoder {
 
  private:
   YAML::Node get(const std::string& key);
+  // "missing key 'K' (expected ...)", asking whether a key of this mapping not read yet that is a
+  // typo of K (two edits, a third of a long word) is meant.
+  [[noreturn]] void missing(const std::string& key, const std::string& expected) const;
   YAML::Node node_;
   std::string file_, path_;
   std::set<std::string> used_;
