@@ -24,7 +24,8 @@ Options:
   --no-campaign      time no campaign (benchmarks only)
   --threads N        --threads of fdibench run (default: its own, every core)
   --bench REGEX      also run fdibench_bench --benchmark_filter=REGEX
-  --work DIR         where the trees and results go (default: a new folder in $TMPDIR or /tmp)
+  --work DIR         where the trees and results go (default: a new folder in $TMPDIR or /tmp);
+                     a folder given must be new, empty or one this script made before
   --keep             keep the trees and the raw measurements
   -h, --help         this text
 
@@ -66,7 +67,12 @@ resolve() {
 old=$(resolve "$1") new=$(resolve "$2")
 
 if [[ -z "$work" ]]; then work=$(mktemp -d "${TMPDIR:-/tmp}/fdibench-compare.XXXXXX"); fi
-mkdir -p "$work"
+# The trees A and B are removed and remade: only in a folder this script made (its marker file),
+# never in someone's own folder.
+if [[ -e "$work" && -n "$(ls -A "$work" 2> /dev/null)" && ! -e "$work/.fdibench-compare" ]]; then
+  die "--work $work is not empty and not a folder of bench/compare.sh (no .fdibench-compare in it): give a new or empty folder"
+fi
+mkdir -p "$work" && touch "$work/.fdibench-compare"
 cleanup() { if [[ $keep -eq 0 ]]; then rm -rf "$work/A" "$work/B"; fi; }
 trap cleanup EXIT
 

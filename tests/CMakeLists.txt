@@ -94,5 +94,9 @@ add_test(NAME bench.compare_refuses_a_bad_pair_count
   COMMAND bash ${PROJECT_SOURCE_DIR}/bench/compare.sh --pairs 0 HEAD HEAD)
 set_tests_properties(bench.compare_refuses_a_bad_pair_count PROPERTIES PASS_REGULAR_EXPRESSION
   "--pairs must be a positive whole number \\(got '0'\\)")
+add_test(NAME bench.compare_keeps_out_of_a_foreign_folder
+  COMMAND bash ${PROJECT_SOURCE_DIR}/bench/compare.sh --work ${CMAKE_CURRENT_SOURCE_DIR}/data/compare HEAD HEAD)
+set_tests_properties(bench.compare_keeps_out_of_a_foreign_folder PROPERTIES PASS_REGULAR_EXPRESSION
+  "--work .*/data/compare is not empty and not a folder of bench/compare.sh")
 add_test(NAME bench.compare_help COMMAND bash ${PROJECT_SOURCE_DIR}/bench/compare.sh --help)
 set_tests_properties(bench.compare_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: bench/compare.sh \\[options\\] OLD NEW")
