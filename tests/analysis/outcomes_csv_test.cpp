@@ -29,19 +29,40 @@ TEST(OutcomesCsv, OneLinePerRunWithFailedRunsLeftWithoutOutcome) {
                                           record("case-1", "aekf", true, true, 0.5),
                                           record("case,2", "voter", false, false, nan)};
   EXPECT_EQ(outcomes_csv(records, ""),
-            "fault_case,estimator,failed,detected,missed,late,exact,dtp\n"
-            "case-1,aekf,0,1,0,0,1,0.25\n"
-            "case-1,aekf,1,0,0,0,1,\n"
-            "\"case,2\",voter,0,0,1,0,1,\n");
+            "fault_case,estimator,failed,detected,missed,late,exact,dtp,flight,false_alarm,model_failure\n"
+            "case-1,aekf,0,1,0,0,1,0.25,,0,0\n"
+            "case-1,aekf,1,0,0,0,1,,,0,\n"
+            "\"case,2\",voter,0,0,1,0,1,,,0,0\n");
+}
+
+// The flight, a false alarm and the estimator's model-failure status of each run (issue 15: the
+// model failure is its own outcome); a database written before model failures were scored leaves
+// the column empty, as the tables show "—".
+TEST(OutcomesCsv, CarriesTheFlightTheFalseAlarmAndTheModelFailure) {
+  RunRecord fa = record("fault-free", "wind", false, false, std::numeric_limits<double>::quiet_NaN());
+  fa.flight = "takeoff-climb";
+  fa.outcome.missed = false;
+  fa.outcome.false_alarm = true;
+  RunRecord mf = fa;
+  mf.outcome.false_alarm = false;
+  mf.outcome.model_failure = true;
+  RunRecord old = mf;
+  old.outcome.model_failure_recorded = false;
+  const std::string csv = outcomes_csv({fa, mf, old}, "");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1),
+            "fault-free,wind,0,0,0,0,1,,takeoff-climb,1,0\n"
+            "fault-free,wind,0,0,0,0,1,,takeoff-climb,0,1\n"
+            "fault-free,wind,0,0,0,0,1,,takeoff-climb,0,\n");
 }
 
 TEST(OutcomesCsv, SelectsAnEstimatorByNameOrByTheNameOfItsVariants) {
   const std::vector<RunRecord> records = {record("case-1", "aekf[window=50]", false, true, 1.0),
                                           record("case-1", "aekf", false, true, 2.0),
                                           record("case-1", "voter", false, true, 3.0)};
-  const std::string header = "fault_case,estimator,failed,detected,missed,late,exact,dtp\n";
-  EXPECT_EQ(outcomes_csv(records, "aekf"), header + "case-1,aekf[window=50],0,1,0,0,1,1\ncase-1,aekf,0,1,0,0,1,2\n");
-  EXPECT_EQ(outcomes_csv(records, "aekf[window=50]"), header + "case-1,aekf[window=50],0,1,0,0,1,1\n");
+  const std::string header = "fault_case,estimator,failed,detected,missed,late,exact,dtp,flight,false_alarm,model_failure\n";
+  EXPECT_EQ(outcomes_csv(records, "aekf"),
+            header + "case-1,aekf[window=50],0,1,0,0,1,1,,0,0\ncase-1,aekf,0,1,0,0,1,2,,0,0\n");
+  EXPECT_EQ(outcomes_csv(records, "aekf[window=50]"), header + "case-1,aekf[window=50],0,1,0,0,1,1,,0,0\n");
   EXPECT_FALSE(selects_estimator("voter", "aekf"));
   EXPECT_TRUE(selects_estimator("", "aekf"));
 }

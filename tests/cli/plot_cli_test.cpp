@@ -116,7 +116,7 @@ TEST_F(PlotCli, DtpDistributionIsDrawnFromTheDatabaseOutcomes) {
   expect_png(png);
   // One line per run and estimator: 12 runs x the estimators of scenarios/estimators/default.yaml.
   const std::string text = fdi::test::file_text(csv);
-  EXPECT_EQ(text.substr(0, text.find('\n')), "fault_case,estimator,failed,detected,missed,late,exact,dtp");
+  EXPECT_EQ(text.substr(0, text.find('\n')), "fault_case,estimator,failed,detected,missed,late,exact,dtp,flight,false_alarm,model_failure");
   const auto estimators = fdi::stored_estimators(fdi::ResultsStore(*db_, fdi::ResultsStore::Mode::read).runs());
   EXPECT_GE(estimators.size(), 3u);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), static_cast<long>(1 + 12 * estimators.size()));
