@@ -96,8 +96,7 @@ IntegratorOptions decode_integrator(MapDecoder d) {
 // cas_below_kt, setting: NAME}, ...]}`, NAME one of the aircraft's configurations; by_speed: the
 // crew's choice at the initial speed (prepare_flight).
 ConfigurationPlan decode_configuration(MapDecoder d, const AeroModel& aero, bool& by_speed) {
-  std::vector<std::string> names;
-  for (int i = 0; i < aero.configuration_count(); ++i) names.push_back(aero.configuration_name(i));
+  std::vector<std::string> names = configuration_names(aero);
   auto index_of = [&](MapDecoder& m, const std::string& key) {
     const std::string name = m.choice(key, names);
     return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());

@@ -1,6 +1,8 @@
 // fdibench trim: the trimmed state, controls and thrust of an aircraft at a flight condition.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -155,18 +157,14 @@ Command add_trim_command(CLI::App& app) {
     rq.heading_rad = o->heading_deg * kDegToRad;
     rq.turn_rate_radps = o->turn_rate_dps * kDegToRad;
     if (!o->configuration.empty()) {
-      const AeroModel& aero = aircraft.aero();
-      std::string names;
-      int found = -1;
-      for (int i = 0; i < aero.configuration_count(); ++i) {
-        names += (i ? ", " : "") + aero.configuration_name(i);
-        if (aero.configuration_name(i) == o->configuration) found = i;
-      }
-      if (found < 0) {
-        std::cerr << "fdibench trim: --configuration " << o->configuration << ": expected one of " << names << "\n";
+      const std::vector<std::string> names = configuration_names(aircraft.aero());
+      const auto found = std::find(names.begin(), names.end(), o->configuration);
+      if (found == names.end()) {
+        std::cerr << fmt::format("fdibench trim: --configuration {}: expected one of {}\n", o->configuration,
+                                 fmt::join(names, ", "));
         return kExitUsage;
       }
-      rq.configuration = found;
+      rq.configuration = static_cast<double>(found - names.begin());
     }
     const TrimResult r = trim(aircraft, env, rq);
     const std::string configuration = aircraft.aero().configuration_name(static_cast<int>(rq.configuration));

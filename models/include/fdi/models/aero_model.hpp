@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fdi/models/linear_algebra.hpp"
 
@@ -69,5 +70,13 @@ class AeroModel {
   // choose its configuration at the start (configuration_for_speed).
   virtual double configuration_min_cas_mps(int) const { return 0.0; }
 };
+
+// The names of a model's configurations, by setting (the index is the setting): what a flight
+// file's lever and `fdibench trim --configuration` are given.
+inline std::vector<std::string> configuration_names(const AeroModel& aero) {
+  std::vector<std::string> names;
+  for (int i = 0; i < aero.configuration_count(); ++i) names.push_back(aero.configuration_name(i));
+  return names;
+}
 
 }  // namespace fdi
