@@ -1,12 +1,19 @@
-// The results database: nothing overwritten silently, another campaign refused, a batch stored
-// whole or not at all, unreadable files named.
+// The results database: nothing overwritten silently, --force deleting fdibench results only, a
+// second writer refused, another campaign refused, a batch stored whole or not at all, unreadable
+// files named.
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
+
+#include <sqlite3.h>
 
 #include "fdi/store/results_store.hpp"
 
@@ -90,6 +97,81 @@ TEST_F(ResultsStoreTest, AnExistingDatabaseIsNeverOverwrittenSilently) {
   }
   ResultsStore forced(db(), ResultsStore::Mode::force, meta_);
   EXPECT_TRUE(forced.stored_run_keys().empty());
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const StoreError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST_F(ResultsStoreTest, ForceDeletesOnlyAResultsDatabase) {
+  // A user's file, a directory (empty or not) and another program's SQLite database given as --db:
+  // each refused with its reason, and left as it was.
+  std::ofstream(db("precious.csv")) << "t,alpha\n0,1\n";
+  fs::create_directories(dir_ / "empty");
+  fs::create_directories(dir_ / "full");
+  std::ofstream(dir_ / "full" / "x") << "x";
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open(db("other.sqlite").c_str(), &other), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(other, "CREATE TABLE t (x); INSERT INTO t VALUES (1);", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(other);
+  const auto force = [&](const std::string& p) { return [p, this] { ResultsStore s(p, ResultsStore::Mode::force, meta_); }; };
+  EXPECT_EQ(error_of(force(db("precious.csv"))),
+            db("precious.csv") + " is not an fdibench results database (the file is not SQLite): --force deletes only "
+                                 "those; nothing was removed. Choose another --db");
+  EXPECT_EQ(error_of(force(db("other.sqlite"))),
+            db("other.sqlite") + " is not an fdibench results database (a SQLite database without fdibench's "
+                                 "campaign record): --force deletes only those; nothing was removed. Choose another --db");
+  for (const char* d : {"empty", "full"}) {
+    EXPECT_EQ(error_of(force(db(d))), db(d) + " is a directory, not a results database: name the database file (e.g. " +
+                                          db(d) + "/NAME.db)");
+  }
+  std::ifstream csv(db("precious.csv"));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(csv), {}), "t,alpha\n0,1\n");
+  EXPECT_TRUE(fs::is_directory(dir_ / "empty"));
+  EXPECT_TRUE(fs::exists(dir_ / "full" / "x"));
+  EXPECT_GT(fs::file_size(db("other.sqlite")), 0u);
+  // Without --force, the same files are named as what they are, not as a campaign to resume.
+  EXPECT_EQ(error_of([&] { ResultsStore s(db("precious.csv"), ResultsStore::Mode::create, meta_); }),
+            db("precious.csv") + " already exists and is not an fdibench results database (the file is not SQLite): "
+                                 "choose another --db");
+  EXPECT_EQ(error_of([&] { ResultsStore s(db("empty"), ResultsStore::Mode::resume, meta_); }),
+            db("empty") + " is a directory, not a results database: name the database file (e.g. " + db("empty") +
+                "/NAME.db)");
+}
+
+TEST_F(ResultsStoreTest, ASecondWriterIsRefusedWhileTheFirstHoldsTheDatabase) {
+  ResultsStore first(db(), ResultsStore::Mode::create, meta_);
+  first.append({record("a", 0.1)});
+  const std::string in_use = db() + " is being written by another fdibench process (a run, --resume or merge): wait "
+                                    "for it to end, or use another --db";
+  EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::resume, meta_); }), in_use);
+  EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::force, meta_); }), in_use);
+  // Readers are not writers: a report while the campaign runs reads what is committed.
+  EXPECT_EQ(ResultsStore(db(), ResultsStore::Mode::read).stored_run_keys(), std::set<std::string>{"a"});
+  first.append({record("b", 0.2)});  // the refused ones changed nothing
+  EXPECT_EQ(first.stored_run_keys().size(), 2u);
+}
+
+TEST_F(ResultsStoreTest, TheLockGoesWithTheStore) {
+  { ResultsStore first(db(), ResultsStore::Mode::create, meta_); first.append({record("a", 0.1)}); }
+  ResultsStore resumed(db(), ResultsStore::Mode::resume, meta_);
+  EXPECT_EQ(resumed.stored_run_keys(), std::set<std::string>{"a"});
+}
+
+TEST_F(ResultsStoreTest, AnUnwritableDirectoryIsNamed) {
+  // /sys takes no new files, not even root's (the tests run as root in CI, for whom a chmod'ed
+  // directory would be writable).
+  if (!fs::is_directory("/sys")) GTEST_SKIP() << "no /sys on this machine";
+  const std::string e = error_of([] { ResultsStore s("/sys/fdibench-results.db", ResultsStore::Mode::create, {}); });
+  const std::string prefix = "/sys/fdibench-results.db: cannot create or open the results database for writing: ";
+  ASSERT_EQ(e.substr(0, prefix.size()), prefix);
+  // sysfs refuses the file itself (EACCES); mounted read-only in a container, the mount does (EROFS).
+  EXPECT_TRUE(e.substr(prefix.size()) == std::strerror(EACCES) || e.substr(prefix.size()) == std::strerror(EROFS)) << e;
 }
 
 TEST_F(ResultsStoreTest, ResumingAnotherCampaignIsRefused) {

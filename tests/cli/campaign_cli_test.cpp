@@ -276,4 +276,22 @@ TEST_F(CampaignCli, ReplayRerunsARunExactly) {
   EXPECT_NE(r.err.find("no run 'cruise/mc999/runaway' in this campaign"), std::string::npos) << r.err;
 }
 
+TEST_F(CampaignCli, ForceNeverDeletesWhatIsNotAResultsDatabase) {
+  // As a user tried it: --force on a CSV and on directories replaced or removed them.
+  const fs::path csv = dir_ / "precious.csv";
+  std::ofstream(csv) << "t,alpha\n0,1\n";
+  fs::create_directories(dir_ / "results" / "old");
+  const CliResult on_csv = run({"run", campaign_, "--db", csv.string(), "--force", "--quiet"});
+  EXPECT_EQ(on_csv.exit_code, 1);
+  EXPECT_NE(on_csv.err.find("is not an fdibench results database (the file is not SQLite): --force deletes only those; "
+                            "nothing was removed"),
+            std::string::npos)
+      << on_csv.err;
+  EXPECT_EQ(fdi::test::file_text(csv), "t,alpha\n0,1\n");
+  const CliResult on_dir = run({"run", campaign_, "--db", (dir_ / "results").string(), "--force", "--quiet"});
+  EXPECT_EQ(on_dir.exit_code, 1);
+  EXPECT_NE(on_dir.err.find("is a directory, not a results database"), std::string::npos) << on_dir.err;
+  EXPECT_TRUE(fs::is_directory(dir_ / "results" / "old"));
+}
+
 }  // namespace campaign_cli_test

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "database_file.hpp"
 #include "fdi/store/sqlite_transaction.hpp"
 #include "fdi/store/utc_time.hpp"
 #include "fdi/models/fnv1a.hpp"
@@ -86,18 +87,21 @@ std::string campaign_hash(const std::string& text) { return fmt::format("{:016x}
 ResultsStore::ResultsStore(const std::string& path, Mode mode, const CampaignMeta& meta)
     : path_(path), meta_(meta) {
   namespace fs = std::filesystem;
+  database_file::check_is_file_path(path);
   const bool exists = fs::exists(path);
   if (mode == Mode::create && exists) {
+    std::string why;
+    if (!database_file::is_results_database(path, why)) {
+      throw StoreError(fmt::format("{} already exists and is not an fdibench results database ({}): choose another --db",
+                                   path, why));
+    }
     throw StoreError(fmt::format(
         "{} already exists: pass --resume to complete that campaign, or --force to delete it and start again",
         path));
   }
   if (mode == Mode::read && !exists) throw StoreError(fmt::format("{}: no such results database", path));
-  if (mode == Mode::force && exists) {
-    fs::remove(path);
-    fs::remove(path + "-wal");
-    fs::remove(path + "-shm");
-  }
+  if (mode == Mode::force) database_file::remove_results_database(path);
+  if (mode != Mode::read) lock_ = std::make_unique<database_file::WriterLock>(path);
   const int flags = mode == Mode::read ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";

@@ -88,7 +88,7 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   auto* resume = sub->add_flag("--resume", o->resume,
                                "Complete the campaign stored in --db (after an interruption); a finished one is reported again");
-  sub->add_flag("--force", o->force, "Delete an existing --db and start again")->excludes(resume);
+  sub->add_flag("--force", o->force, "Delete an existing --db and start again (only an fdibench results database: another file or a directory is refused, and kept)")->excludes(resume);
   sub->add_option("--shard", o->shard, "Run shard K of N (K/N) of the flight samples into its own database; fdibench merge joins them");
   sub->add_flag("--dry-run", o->dry_run, "Write the resolved run table as CSV on standard output and run nothing");
   sub->add_option("--format", o->format, "Table printed at the end: md, csv, latex or json")

@@ -9,7 +9,9 @@
 //    identical whatever the machine or thread count.
 // Runs are committed in batches as they finish; an interrupted campaign is resumed by skipping the
 // runs already stored. A file is never overwritten silently: creating over an existing database
-// needs `force`, and resuming a database of another campaign (other hash) is refused.
+// needs `force`, which deletes only an fdibench results database, never a directory or another
+// file; resuming a database of another campaign (other hash) is refused; and a second process
+// writing the same file is refused while the first holds it.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -22,6 +24,9 @@
 struct sqlite3;
 
 namespace fdi {
+namespace database_file {
+class WriterLock;
+}
 
 class StoreError : public std::runtime_error {
  public:
@@ -61,10 +66,11 @@ class ResultsStore {
   enum class Mode {
     create,  // a new file; refused if it exists
     resume,  // an existing file of the same campaign (hash); created if absent
-    force,   // delete any existing file and start again
+    force,   // delete an existing results database and start again
     read,    // an existing file, read-only
   };
-  // Throws StoreError with a clear message (exists, other campaign, unreadable, not a database).
+  // Throws StoreError with a clear message (exists, other campaign, unreadable, not a database, a
+  // directory, in use by another writer).
   ResultsStore(const std::string& path, Mode mode, const CampaignMeta& meta = {});
   ~ResultsStore();
   ResultsStore(const ResultsStore&) = delete;
@@ -98,6 +104,7 @@ class ResultsStore {
   void exec(const std::string& sql) const;
   std::string path_;
   sqlite3* db_ = nullptr;
+  std::unique_ptr<database_file::WriterLock> lock_;  // writer modes: no second writer
   CampaignMeta meta_;
 };
 
