@@ -8,15 +8,6 @@ namespace {
 
 constexpr std::string_view kMissing = "—";
 
-std::string escape_markdown_cell(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '|') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string markdown_table(std::span<const TableRow> rows) {
@@ -26,14 +17,14 @@ std::string markdown_table(std::span<const TableRow> rows) {
   for (const auto& group : table::rows_by_estimator(rows)) {
     if (!first) out += '\n';
     first = false;
-    out += fmt::format("### {}\n\n|", escape_markdown_cell(group.front()->estimator));
+    out += fmt::format("### {}\n\n|", table::escape_markdown_cell(group.front()->estimator));
     for (const auto& c : columns) out += fmt::format(" {} |", c.header);
     out += "\n|";
     for (const auto& c : columns) out += c.text ? "---|" : "---:|";
     out += '\n';
     for (const TableRow* r : group) {
       out += '|';
-      for (const auto& c : columns) out += fmt::format(" {} |", escape_markdown_cell(c.cell(*r, kMissing)));
+      for (const auto& c : columns) out += fmt::format(" {} |", table::escape_markdown_cell(c.cell(*r, kMissing)));
       out += '\n';
     }
   }

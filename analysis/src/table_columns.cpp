@@ -67,4 +67,13 @@ std::vector<std::vector<const TableRow*>> rows_by_estimator(std::span<const Tabl
   return groups;
 }
 
+std::string escape_markdown_cell(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 }  // namespace fdi::table

@@ -22,4 +22,7 @@ std::vector<TextColumn> text_columns(std::span<const TableRow> rows);
 // The estimators of `rows` in the order they first appear, each with its rows.
 std::vector<std::vector<const TableRow*>> rows_by_estimator(std::span<const TableRow> rows);
 
+// A Markdown table cell: '|' escaped, so that a name or a reason holding one keeps its column.
+std::string escape_markdown_cell(std::string_view s);
+
 }  // namespace fdi::table
