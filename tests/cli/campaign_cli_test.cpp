@@ -3,7 +3,9 @@
 //    digest of a run never interrupted;
 //  - SIGINT: the finished runs are committed, the exit code is 1, and --resume completes it;
 //  - replay reruns one run exactly: its CSV is the stored history byte for byte, and the scores
-//    and flags it shows are the stored ones.
+//    and flags it shows are the stored ones;
+//  - --force on what is not a results database removes nothing; failed runs come first in the
+//    report and exit with 3 unless --max-failed allows them.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -292,6 +294,36 @@ TEST_F(CampaignCli, ForceNeverDeletesWhatIsNotAResultsDatabase) {
   EXPECT_EQ(on_dir.exit_code, 1);
   EXPECT_NE(on_dir.err.find("is a directory, not a results database"), std::string::npos) << on_dir.err;
   EXPECT_TRUE(fs::is_directory(dir_ / "results" / "old"));
+}
+
+TEST_F(CampaignCli, FailedRunsComeFirstAndExitThree) {
+  // As a user found it: a campaign whose dispersed Mach cannot be flown at FL350 printed "done" and
+  // exited 0, its failures in the last column of the table.
+  const std::string c = (dir_ / "failing.yaml").string();
+  std::ofstream(c) << "seed: 5\nflights: [{name: cruise, file: short.yaml}]\n"
+                   << "sensors: " << fdi::test::source_path("scenarios/sensors/default.yaml") << "\n"
+                   << "estimators: estimators.yaml\n"
+                   << "dispersions:\n  monte_carlo:\n    runs: 12\n    draw: {mach: {uniform: [0.05, 0.85]}}\n"
+                   << "fault_cases: [{name: fault-free}]\n";
+  const std::string db = (dir_ / "failing.db").string();
+  const CliResult r = run({"run", c, "--db", db, "--quiet"});
+  std::size_t failed = 0;
+  fdi::ResultsStore(db, fdi::ResultsStore::Mode::read).for_each_run([&](const fdi::StoredRun& s) { failed += !s.ok; });
+  ASSERT_GT(failed, 0u) << "the fixture should fail some runs: the low Mach numbers cannot be trimmed at FL350";
+  ASSERT_LT(failed, 12u) << "and fly the others";
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const std::string head = fmt::format("## Failed runs: {} of 12 ({:.1f} %)\n", failed, 100.0 * failed / 12);
+  EXPECT_EQ(r.out.substr(0, head.size()), head) << r.out;
+  EXPECT_NE(r.out.find("cannot be trimmed: too slow: steady flight at … m/s"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find(fmt::format("error: {} of 12 runs failed", failed)), std::string::npos) << r.err;
+  // A script that accepts some failures says how many; csv keeps one table, the reasons on stderr.
+  const CliResult allowed = run({"run", c, "--db", db, "--resume", "--quiet", "--max-failed", "100", "--format", "csv"});
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
+  EXPECT_EQ(allowed.out.find("Failed runs"), std::string::npos);
+  EXPECT_NE(allowed.err.find(fmt::format("failed runs: {} of 12", failed)), std::string::npos) << allowed.err;
+  const CliResult report = run({"report", db});
+  EXPECT_EQ(report.exit_code, 0);
+  EXPECT_EQ(report.out.substr(0, head.size()), head);
 }
 
 }  // namespace campaign_cli_test

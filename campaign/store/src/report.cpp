@@ -70,6 +70,12 @@ std::vector<TableRow> report_rows(const ResultsStore& store, bool by_flight) {
   return out;
 }
 
+FailureSummary failure_summary(const ResultsStore& store) {
+  FailureTally tally;
+  store.for_each_run([&](const StoredRun& r) { tally.add(r.run_key, r.ok, r.error); }, false);
+  return tally.summary();
+}
+
 std::vector<EstimationRecord> estimation_records(const ResultsStore& store) {
   std::vector<std::string> estimators;  // of the campaign, for the failed runs
   std::vector<EstimationRecord> out;

@@ -37,6 +37,7 @@ struct RunOptions {
   bool resume = false, force = false, dry_run = false, quiet = false;
   std::string shard;
   std::string format = "md";
+  double max_failed_pct = 0.0;
 };
 
 // "K/N" with 1 <= K <= N.
@@ -70,6 +71,17 @@ CampaignMeta meta_of(const LoadedCampaign& c, const std::string& shard) {
   return m;
 }
 
+// The detection tables of `store`, its failed runs first: a section of the Markdown document, and
+// on standard error for csv, latex and json, which stay one table each for the programs that read
+// them.
+std::string tables_with_failures(const ResultsStore& store, const FailureSummary& failures, bool by_flight,
+                                 TableFormat format) {
+  std::string tables = write_table(report_rows(store, by_flight), format);
+  if (format == TableFormat::markdown) return failure_summary_markdown(failures) + tables;
+  std::cerr << failure_summary_text(failures);
+  return tables;
+}
+
 std::string parameters_help() {
   std::string s = "Dispersible parameters (docs/campaign-format.md):\n";
   for (const auto& p : dispersible_parameters()) s += fmt::format("  {:<26} {:<5} {}\n", p.name, p.unit, p.description);
@@ -94,13 +106,20 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--format", o->format, "Table printed at the end: md, csv, latex or json")
       ->check(CLI::IsMember({"md", "csv", "latex", "json"}));
   sub->add_flag("--quiet", o->quiet, "No progress output");
+  sub->add_option("--max-failed", o->max_failed_pct,
+                  "PCT: the most failed runs, in percent of the campaign's, that still exit 0 (default 0: any failed "
+                  "run exits 3)")
+      ->check(CLI::Range(0.0, 100.0));
   sub->footer(
       "A flight sample is simulated once and shared by its fault cases; every estimator sees the same\n"
       "frames. Runs are committed in batches as they finish: Ctrl-C stops after committing them, and\n"
       "--resume completes the campaign with the same results as an uninterrupted run (same for\n"
       "--threads and --shard). An existing database is never overwritten without --force, and one of\n"
-      "another campaign (other hash) is never resumed. A failed run is stored with its reason and the\n"
-      "campaign goes on. Exit: 0 done, 1 interrupted or failed to store, 2 bad campaign or options.\n\n" +
+      "another campaign (other hash) is never resumed. A failed run (a flight that cannot be trimmed, a\n"
+      "simulation that leaves the atmosphere) is stored with its reason and the campaign goes on; the\n"
+      "report puts the failed runs first, their reasons grouped.\n"
+      "Exit: 0 done, 1 interrupted or failed to store, 2 bad campaign or options, 3 done but more runs\n"
+      "failed than --max-failed allows (any, by default).\n\n" +
       parameters_help() +
       "\nExamples:\n"
       "  fdibench run scenarios/campaigns/van-eykeren-chu-table2.yaml\n"
@@ -147,7 +166,14 @@ Command add_run_command(CLI::App& app) {
     }
     if (!store.finished_at()) store.mark_finished(utc_now());
     std::cerr << fmt::format("done: {} runs ({} now, {} failed) in {:.1f} s\n", s.runs, s.ran, s.failed, s.wall_s);
-    std::cout << write_table(report_rows(store), *table_format_from_name(o->format));
+    const FailureSummary failures = failure_summary(store);
+    std::cout << tables_with_failures(store, failures, false, *table_format_from_name(o->format));
+    if (failures.failed_pct() > o->max_failed_pct) {
+      std::cerr << fmt::format("error: {} of {} runs failed ({:.1f} %), more than --max-failed {} % allows: exit {}\n",
+                               failures.failed, failures.runs, failures.failed_pct(), o->max_failed_pct,
+                               kExitRunsFailed);
+      return kExitRunsFailed;
+    }
     return kExitOk;
   };
 }
@@ -211,7 +237,7 @@ Command add_report_command(CLI::App& app) {
       const auto rows = estimation_table(estimation_records(store), p);
       table = o->format == "json" ? estimation_table_json(rows, p) : estimation_table_markdown(rows, p);
     } else {
-      table = write_table(report_rows(store, o->by == "flight"), *table_format_from_name(o->format));
+      table = tables_with_failures(store, failure_summary(store), o->by == "flight", *table_format_from_name(o->format));
     }
     if (o->out.empty()) {
       std::cout << table;
