@@ -1,6 +1,7 @@
 // The results database: nothing overwritten silently, --force deleting fdibench results only, a
 // second writer refused, another campaign refused, a batch stored whole or not at all, unreadable
-// files named.
+// files named; a truncated, overwritten or newer-schema database, or another program's SQLite
+// file, refused with its own message and left unchanged.
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -14,6 +15,8 @@
 #include <iterator>
 
 #include <sqlite3.h>
+
+#include <fmt/format.h>
 
 #include "fdi/store/results_store.hpp"
 
@@ -172,6 +175,97 @@ TEST_F(ResultsStoreTest, AnUnwritableDirectoryIsNamed) {
   ASSERT_EQ(e.substr(0, prefix.size()), prefix);
   // sysfs refuses the file itself (EACCES); mounted read-only in a container, the mount does (EROFS).
   EXPECT_TRUE(e.substr(prefix.size()) == std::strerror(EACCES) || e.substr(prefix.size()) == std::strerror(EROFS)) << e;
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+TEST_F(ResultsStoreTest, ADamagedDatabaseIsRefusedNeverResumed) {
+  {
+    ResultsStore store(db(), ResultsStore::Mode::create, meta_);
+    std::vector<StoredRun> batch;
+    for (int i = 0; i < 400; ++i) {
+      StoredRun r = record(fmt::format("cruise/p{:03d}/case-1", i), 0.1 * i);
+      r.history_csv = std::string(500, 'h');  // pages enough that the middle of the file is data
+      batch.push_back(r);
+    }
+    store.append(batch);
+  }  // closed: the WAL is checkpointed into the file
+  const std::string good = bytes_of(db());
+  ASSERT_GT(good.size(), 64u * 4096u);
+  const std::string damaged_prefix = ": the results database is damaged (truncated, or overwritten in part; SQLite: database disk "
+                                     "image is malformed";
+  const std::string damaged_suffix = "): its results cannot be trusted; run the campaign again into a new --db";
+  const auto is_damaged = [&](const std::string& path, const std::string& e) {
+    return e.rfind(path + damaged_prefix, 0) == 0 && e.size() > damaged_suffix.size() &&
+           e.compare(e.size() - damaged_suffix.size(), damaged_suffix.size(), damaged_suffix) == 0;
+  };
+  // Truncated, as by a full disk or a copy cut short.
+  write_bytes(db("truncated.db"), good.substr(0, good.size() / 2));
+  for (const auto mode : {ResultsStore::Mode::read, ResultsStore::Mode::resume}) {
+    const std::string e = error_of([&] {
+      ResultsStore s(db("truncated.db"), mode, meta_);
+      s.runs();
+    });
+    EXPECT_TRUE(is_damaged(db("truncated.db"), e)) << e;
+  }
+  // One page in the middle overwritten: resuming checks the file whole first and adds nothing; a
+  // reader finds it on the damaged page, as an error.
+  std::string overwritten = good;
+  const std::size_t page = overwritten.size() / 2 / 4096 * 4096;
+  overwritten.replace(page, 4096, std::string(4096, '\xff'));
+  write_bytes(db("overwritten.db"), overwritten);
+  const std::string on_resume = error_of([&] { ResultsStore s(db("overwritten.db"), ResultsStore::Mode::resume, meta_); });
+  EXPECT_TRUE(is_damaged(db("overwritten.db"), on_resume)) << on_resume;
+  EXPECT_NE(on_resume.find("quick_check: "), std::string::npos) << on_resume;
+  EXPECT_EQ(bytes_of(db("overwritten.db")), overwritten);
+  const std::string on_read = error_of([&] { ResultsStore(db("overwritten.db"), ResultsStore::Mode::read).runs(); });
+  EXPECT_TRUE(is_damaged(db("overwritten.db"), on_read)) << on_read;
+  // The header overwritten with garbage: not SQLite any more.
+  std::string header = good;
+  header.replace(0, 100, std::string(100, 'x'));
+  write_bytes(db("header.db"), header);
+  EXPECT_EQ(error_of([&] { ResultsStore s(db("header.db"), ResultsStore::Mode::read); }),
+            db("header.db") + ": not a results database (the file is not SQLite)");
+}
+
+TEST_F(ResultsStoreTest, ANewerSchemaIsRefusedUnchanged) {
+  { ResultsStore store(db(), ResultsStore::Mode::create, meta_); store.append({record("a", 0.1)}); }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db().c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "PRAGMA journal_mode=DELETE; UPDATE campaign SET value = '7' WHERE key = 'schema_version'",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  const std::string before = bytes_of(db());
+  const std::string newer = db() + " was written by a newer fdibench (results schema version 7; this one reads version 1): "
+                                   "read or resume it with that version; nothing was changed";
+  EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::read); }), newer);
+  EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::resume, meta_); }), newer);
+  EXPECT_EQ(bytes_of(db()), before);
+  ASSERT_EQ(sqlite3_open(db().c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "UPDATE campaign SET value = 'two' WHERE key = 'schema_version'", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::read); }),
+            db() + ": results schema version 'two' is not one this fdibench knows (it reads version 1)");
+}
+
+TEST_F(ResultsStoreTest, ResumingAnotherProgramsDatabaseChangesNothing) {
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db("other.sqlite").c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "CREATE TABLE t (x); INSERT INTO t VALUES (1);", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  const std::string before = bytes_of(db("other.sqlite"));
+  EXPECT_EQ(error_of([&] { ResultsStore s(db("other.sqlite"), ResultsStore::Mode::resume, meta_); }),
+            db("other.sqlite") + ": a SQLite database, but not fdibench results (no campaign record)");
+  EXPECT_EQ(bytes_of(db("other.sqlite")), before);  // no campaign table added, no WAL mode set
 }
 
 TEST_F(ResultsStoreTest, ResumingAnotherCampaignIsRefused) {

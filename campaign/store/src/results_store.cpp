@@ -84,6 +84,51 @@ CREATE TABLE IF NOT EXISTS timing (run_key TEXT PRIMARY KEY, cpu_s REAL NOT NULL
 
 std::string campaign_hash(const std::string& text) { return fmt::format("{:016x}", fnv1a64(text)); }
 
+namespace {
+
+std::optional<std::string> campaign_value(sqlite3* db, const std::string& key) {
+  Statement s(db, "SELECT value FROM campaign WHERE key = ?1");
+  s.bind(1, key);
+  if (s.step()) return s.text(0);
+  return std::nullopt;
+}
+
+std::int64_t count_of(sqlite3* db, const char* sql) {
+  Statement s(db, sql);
+  s.step();
+  return s.integer(0);
+}  // finalized: an open statement would hold a read transaction
+
+// Refuses a database this fdibench cannot read, before anything is written to it.
+void check_schema_version(const std::string& path, const std::optional<std::string>& stored) {
+  if (stored == std::to_string(kSchemaVersion)) return;
+  int version = 0;
+  try {
+    version = stored ? std::stoi(*stored) : 0;
+  } catch (const std::exception&) {
+  }
+  if (version > kSchemaVersion) {
+    throw StoreError(fmt::format(
+        "{} was written by a newer fdibench (results schema version {}; this one reads version {}): read or "
+        "resume it with that version; nothing was changed",
+        path, version, kSchemaVersion));
+  }
+  throw StoreError(fmt::format("{}: results schema version '{}' is not one this fdibench knows (it reads version {})",
+                               path, stored.value_or("none"), kSchemaVersion));
+}
+
+// A resumed database is checked whole before runs are added to it: a damaged one (truncated,
+// overwritten in part) would otherwise be found only when the report reads the damaged pages.
+void check_intact(sqlite3* db) {
+  Statement s(db, "PRAGMA quick_check(1)");  // the first problem is enough to refuse it
+  if (!s.step() || s.text(0) == "ok") return;
+  std::string first = s.text(0);
+  std::replace(first.begin(), first.end(), '\n', ' ');
+  throw_sqlite(db, "database disk image is malformed; quick_check: " + first);
+}
+
+}  // namespace
+
 ResultsStore::ResultsStore(const std::string& path, Mode mode, const CampaignMeta& meta)
     : path_(path), meta_(meta) {
   namespace fs = std::filesystem;
@@ -114,75 +159,73 @@ ResultsStore::ResultsStore(const std::string& path, Mode mode, const CampaignMet
   // memory of a large campaign flat at no measurable cost (bench/README.md, peak_rss).
   exec("PRAGMA cache_size=-1024");
   try {
-    // A file that is not a database fails here, on the first read of its header.
-    bool fresh = false;
-    {
-      Statement probe(db_, "SELECT count(*) FROM sqlite_master");
-      probe.step();
-      fresh = probe.integer(0) == 0;
-    }  // finalized: an open statement would hold a read transaction
-    if (mode == Mode::read) {
-      if (fresh) throw StoreError(fmt::format("{}: an empty database, not fdibench results", path));
-    } else {
-      exec("PRAGMA journal_mode=WAL");
-      exec("PRAGMA synchronous=NORMAL");
-      exec(kSchema);
-    }
-    auto get = [&](const std::string& key) -> std::optional<std::string> {
-      Statement s(db_, "SELECT value FROM campaign WHERE key = ?1");
-      s.bind(1, key);
-      if (s.step()) return s.text(0);
-      return std::nullopt;
-    };
-    const auto stored_hash = get("hash");
-    if (!fresh && !stored_hash) {
-      throw StoreError(fmt::format("{}: a SQLite database, but not fdibench results (no campaign record)", path));
-    }
-    if (stored_hash) {
-      const auto schema = get("schema_version");
-      if (schema != std::to_string(kSchemaVersion)) {
-        throw StoreError(fmt::format("{}: results schema version {} (this fdibench reads {})", path,
-                                     schema.value_or("?"), kSchemaVersion));
-      }
-      if (mode == Mode::resume && *stored_hash != meta.hash) {
-        throw StoreError(fmt::format(
-            "{} holds another campaign (hash {}, this one {}): it cannot be resumed; use another --db, or "
-            "--force to delete it",
-            path, *stored_hash, meta.hash));
-      }
-      meta_.campaign_file = get("campaign_file").value_or("");
-      meta_.campaign_text = get("campaign_text").value_or("");
-      meta_.hash = *stored_hash;
-      meta_.seed = std::stoull(get("seed").value_or("0"));
-      meta_.version = get("version").value_or("");
-      meta_.shard = get("shard").value_or("");
-      if (mode == Mode::resume && meta_.shard != meta.shard) {
-        throw StoreError(fmt::format("{} holds shard '{}', not '{}'", path, meta_.shard, meta.shard));
-      }
-    } else {
-      SqliteTransaction transaction(db_);
-      Statement put(db_, "INSERT INTO campaign (key, value) VALUES (?1, ?2)");
-      const std::pair<const char*, std::string> rows[] = {
-          {"schema_version", std::to_string(kSchemaVersion)},
-          {"campaign_file", meta.campaign_file},
-          {"campaign_text", meta.campaign_text},
-          {"hash", meta.hash},
-          {"seed", std::to_string(meta.seed)},
-          {"version", meta.version},
-          {"shard", meta.shard},
-          {"started_utc", utc_now()}};
-      for (const auto& [k, v] : rows) {
-        put.bind(1, std::string(k)).bind(2, v);
-        put.step();
-        put.reset();
-      }
-      transaction.commit();
-    }
+    open_campaign(mode, meta);
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
     throw;
   }
+}
+
+void ResultsStore::open_campaign(Mode mode, const CampaignMeta& meta) {
+  // A file that is not a database fails here, on the first read of its header.
+  const bool fresh = count_of(db_, "SELECT count(*) FROM sqlite_master") == 0;
+  if (fresh && mode == Mode::read) throw StoreError(fmt::format("{}: an empty database, not fdibench results", path_));
+  if (!fresh) {
+    // Checked before anything is written: another program's SQLite file or a newer fdibench's
+    // database is refused unchanged.
+    if (count_of(db_, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'campaign'") == 0 ||
+        !campaign_value(db_, "hash")) {
+      throw StoreError(fmt::format("{}: a SQLite database, but not fdibench results (no campaign record)", path_));
+    }
+    check_schema_version(path_, campaign_value(db_, "schema_version"));
+  }
+  if (mode != Mode::read) {
+    if (!fresh) check_intact(db_);
+    exec("PRAGMA journal_mode=WAL");
+    exec("PRAGMA synchronous=NORMAL");
+    exec(kSchema);
+  }
+  if (fresh) {
+    write_campaign_record(meta);
+    return;
+  }
+  const std::string stored_hash = *campaign_value(db_, "hash");
+  if (mode == Mode::resume && stored_hash != meta.hash) {
+    throw StoreError(fmt::format(
+        "{} holds another campaign (hash {}, this one {}): it cannot be resumed; use another --db, or "
+        "--force to delete it",
+        path_, stored_hash, meta.hash));
+  }
+  meta_.campaign_file = campaign_value(db_, "campaign_file").value_or("");
+  meta_.campaign_text = campaign_value(db_, "campaign_text").value_or("");
+  meta_.hash = stored_hash;
+  meta_.seed = std::stoull(campaign_value(db_, "seed").value_or("0"));
+  meta_.version = campaign_value(db_, "version").value_or("");
+  meta_.shard = campaign_value(db_, "shard").value_or("");
+  if (mode == Mode::resume && meta_.shard != meta.shard) {
+    throw StoreError(fmt::format("{} holds shard '{}', not '{}'", path_, meta_.shard, meta.shard));
+  }
+}
+
+void ResultsStore::write_campaign_record(const CampaignMeta& meta) {
+  SqliteTransaction transaction(db_);
+  Statement put(db_, "INSERT INTO campaign (key, value) VALUES (?1, ?2)");
+  const std::pair<const char*, std::string> rows[] = {
+      {"schema_version", std::to_string(kSchemaVersion)},
+      {"campaign_file", meta.campaign_file},
+      {"campaign_text", meta.campaign_text},
+      {"hash", meta.hash},
+      {"seed", std::to_string(meta.seed)},
+      {"version", meta.version},
+      {"shard", meta.shard},
+      {"started_utc", utc_now()}};
+  for (const auto& [k, v] : rows) {
+    put.bind(1, std::string(k)).bind(2, v);
+    put.step();
+    put.reset();
+  }
+  transaction.commit();
 }
 
 ResultsStore::~ResultsStore() { sqlite3_close(db_); }

@@ -23,6 +23,12 @@ void throw_sqlite(sqlite3* db, const std::string& what) {
   if (what.find("file is not a database") != std::string::npos) {
     throw StoreError(fmt::format("{}: not a results database (the file is not SQLite)", path));
   }
+  if (what.find("database disk image is malformed") != std::string::npos) {
+    throw StoreError(fmt::format(
+        "{}: the results database is damaged (truncated, or overwritten in part; SQLite: {}): its results cannot "
+        "be trusted; run the campaign again into a new --db",
+        path, what));
+  }
   throw StoreError(fmt::format("{}: {}", path, what));
 }
 

@@ -102,6 +102,10 @@ class ResultsStore {
 
  private:
   void exec(const std::string& sql) const;
+  // After the file is open: a new database gets the campaign record, an existing one is checked
+  // (fdibench results, the schema, intact when resumed, the same campaign and shard) and read.
+  void open_campaign(Mode mode, const CampaignMeta& meta);
+  void write_campaign_record(const CampaignMeta& meta);
   std::string path_;
   sqlite3* db_ = nullptr;
   std::unique_ptr<database_file::WriterLock> lock_;  // writer modes: no second writer
