@@ -1,20 +1,23 @@
 // fdibench: Monte Carlo benchmark campaigns for air-data sensor fault detection and isolation.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 
 #include "commands.hpp"
 #include "fdi/parsing/config_error.hpp"
-#include "fdi/store/results_store.hpp"
 #include "fdi/store/results_store.hpp"
 #include "version.hpp"
 #include "fdi/models/trim.hpp"
 
 int main(int argc, char** argv) {
   using namespace fdi::cli;
+  // Past a file-size limit (ulimit -f) a write then fails with EFBIG, which the results store
+  // reports as an error naming the database, instead of SIGXFSZ killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"fdibench " FDI_VERSION
                " - air-data sensor FDI benchmark: 6-DOF flights (SUNDIALS), sensor faults, "
                "estimators, Monte Carlo campaigns.\nExit codes: 0 success, 1 runtime failure, 2 "
-               "usage or configuration error."};
+               "usage or configuration error, 3 a campaign done with failed runs (run --max-failed)."};
   app.set_version_flag("--version", "fdibench " FDI_VERSION);
   app.footer(
       "Examples:\n"

@@ -326,4 +326,27 @@ TEST_F(CampaignCli, FailedRunsComeFirstAndExitThree) {
   EXPECT_EQ(report.out.substr(0, head.size()), head);
 }
 
+TEST_F(CampaignCli, AFullDiskStopsWithItsCauseAndResumeCompletes) {
+  // The disk fills as a file-size limit (ulimit -f, in /bin/sh's 512-byte blocks): the portable
+  // way to fill it in a test without mounting a small file system (which needs privileges). 3.3 MB
+  // takes the first batches of this campaign and its two histories, not all of them.
+  const std::string db = (dir_ / "full.db").string();
+  std::string cmd = "ulimit -f 6500 && exec " + fdi::test::shell_quote(fdi::test::fdibench_binary());
+  for (const std::string a : {"run", campaign_.c_str(), "--db", db.c_str(), "--threads", "1", "--quiet"})
+    cmd += ' ' + fdi::test::shell_quote(a);
+  const CliResult full = fdi::test::run_shell(cmd, dir_ / "full.err");
+  EXPECT_EQ(full.exit_code, 1) << full.err;
+  EXPECT_NE(full.err.find("error: " + db + ": cannot write the results database: the disk is full, a file-size limit "
+                          "(ulimit -f) was reached, or the device failed"),
+            std::string::npos)
+      << full.err;
+  const std::size_t kept = stored(db);  // the database still opens, with whole batches only
+  EXPECT_GT(kept, 0u);
+  EXPECT_LT(kept, 2u * kSamples);
+  EXPECT_EQ(kept % 32, 0u);
+  const CliResult resumed = run({"run", campaign_, "--db", db, "--resume", "--threads", "2", "--quiet"});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(digest(db), reference());
+}
+
 }  // namespace campaign_cli_test

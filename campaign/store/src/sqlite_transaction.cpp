@@ -29,6 +29,14 @@ void throw_sqlite(sqlite3* db, const std::string& what) {
         "be trusted; run the campaign again into a new --db",
         path, what));
   }
+  if (what.find("disk I/O error") != std::string::npos || what.find("database or disk is full") != std::string::npos) {
+    // SQLite keeps no reliable errno for these: both are a full disk, a file-size limit or a device error.
+    throw StoreError(fmt::format(
+        "{}: cannot write the results database: the disk is full, a file-size limit (ulimit -f) was reached, "
+        "or the device failed (SQLite: {}); the runs committed before are kept: make room and complete the "
+        "campaign with --resume",
+        path, what));
+  }
   throw StoreError(fmt::format("{}: {}", path, what));
 }
 
