@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "fdi/config/aircraft_file.hpp"
 #include "fdi/config/environment_file.hpp"
+#include "fdi/parsing/source_files.hpp"
 #include "fdi/models/air_data.hpp"
 #include "fdi/models/atmosphere.hpp"
 #include "fdi/models/autopilot.hpp"
@@ -153,7 +153,7 @@ FlightSpec load_flight_file(const std::string& path) {
   {
     const std::string rel = d.string("aircraft");
     f.aircraft_file = resolve_path(path, rel);
-    if (!std::filesystem::exists(f.aircraft_file))
+    if (!source_file_exists(f.aircraft_file))
       d.fail_at("aircraft", "aircraft file not found: " + f.aircraft_file);
     f.aircraft = load_aircraft_file(f.aircraft_file);
   }

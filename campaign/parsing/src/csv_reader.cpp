@@ -1,5 +1,9 @@
 #include "fdi/parsing/csv_reader.hpp"
 
+#include <sstream>
+
+#include "fdi/parsing/source_files.hpp"
+
 #include <fmt/format.h>
 
 #include <charconv>
@@ -86,9 +90,8 @@ std::vector<std::string> split_csv_line(std::string_view line) {
   return out;
 }
 
-CsvReader::CsvReader(std::string path) : path_(std::move(path)) {
-  std::ifstream in(path_);
-  if (!in) fail("cannot open the file");
+CsvReader::CsvReader(std::string path) : path_(std::move(path)), text_(read_source_file(path_)) {
+  std::istringstream in(text_);
   std::string line;
   if (!read_line(in, line) || is_blank(line))
     fail("expected a header row of column names on row 1, found " +
@@ -116,8 +119,7 @@ std::optional<int> CsvReader::find(std::string_view name) const {
 }
 
 std::vector<CsvColumn> CsvReader::columns(const std::vector<Request>& requests) const {
-  std::ifstream in(path_);
-  if (!in) fail("cannot open the file");
+  std::istringstream in(text_);
   std::string line;
   read_line(in, line);  // the header, read by the constructor
   std::vector<CsvColumn> out(requests.size());

@@ -1,5 +1,7 @@
 #include "fdi/parsing/yaml_decoder.hpp"
 
+#include "fdi/parsing/source_files.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -72,13 +74,9 @@ std::optional<std::string> nearest(const std::string& word, const std::vector<st
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw ConfigError(path, 0, 0, "", "not a regular file");
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, 0, 0, "", "cannot open the file");
+  const std::string text = read_source_file(path);
   try {
-    YAML::Node n = YAML::Load(in);
+    YAML::Node n = YAML::Load(text);
     if (!n.IsMap()) throw ConfigError(path, 1, 1, "", "expected a mapping at the top of the file, found " + describe(n));
     return n;
   } catch (const YAML::ParserException& e) {

@@ -51,6 +51,7 @@ class CsvReader {
 
  private:
   std::string path_;
+  std::string text_;  // read once (read_source_file): the header and the columns come from it
   std::vector<std::string> header_;
 };
 
