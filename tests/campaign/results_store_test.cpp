@@ -244,8 +244,8 @@ TEST_F(ResultsStoreTest, ANewerSchemaIsRefusedUnchanged) {
             SQLITE_OK);
   sqlite3_close(raw);
   const std::string before = bytes_of(db());
-  const std::string newer = db() + " was written by a newer fdibench (results schema version 7; this one reads version 1): "
-                                   "read or resume it with that version; nothing was changed";
+  const std::string newer = db() + " was written by a newer fdibench (results schema version 7; this one reads versions 1 "
+                                   "to 2): read or resume it with that version; nothing was changed";
   EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::read); }), newer);
   EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::resume, meta_); }), newer);
   EXPECT_EQ(bytes_of(db()), before);
@@ -254,7 +254,7 @@ TEST_F(ResultsStoreTest, ANewerSchemaIsRefusedUnchanged) {
             SQLITE_OK);
   sqlite3_close(raw);
   EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::read); }),
-            db() + ": results schema version 'two' is not one this fdibench knows (it reads version 1)");
+            db() + ": results schema version 'two' is not one this fdibench knows (it reads versions 1 to 2)");
 }
 
 TEST_F(ResultsStoreTest, ResumingAnotherProgramsDatabaseChangesNothing) {
@@ -266,6 +266,43 @@ TEST_F(ResultsStoreTest, ResumingAnotherProgramsDatabaseChangesNothing) {
   EXPECT_EQ(error_of([&] { ResultsStore s(db("other.sqlite"), ResultsStore::Mode::resume, meta_); }),
             db("other.sqlite") + ": a SQLite database, but not fdibench results (no campaign record)");
   EXPECT_EQ(bytes_of(db("other.sqlite")), before);  // no campaign table added, no WAL mode set
+}
+
+TEST_F(ResultsStoreTest, TheCampaignFilesAreStoredByteForByte) {
+  meta_.files = {{"c.yaml", "seed: 1\n"}, {"data/recorded.csv", std::string("t,x\n0,\xe9\xff\x00z\n", 14)}};
+  { ResultsStore store(db(), ResultsStore::Mode::create, meta_); }
+  EXPECT_EQ(ResultsStore(db(), ResultsStore::Mode::read).meta().files, meta_.files);  // not UTF-8, a NUL: kept
+}
+
+TEST_F(ResultsStoreTest, AVersionOneDatabaseIsReadAndMigratedWhenResumed) {
+  // Version 1 had no files table: made here from a version-2 database, as a version-1 fdibench left it.
+  { ResultsStore store(db(), ResultsStore::Mode::create, meta_); store.append({record("a", 0.1)}); }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db().c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "DROP TABLE files; UPDATE campaign SET value = '1' WHERE key = 'schema_version'", nullptr,
+                         nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  {
+    ResultsStore old(db(), ResultsStore::Mode::read);
+    EXPECT_TRUE(old.meta().files.empty());
+    EXPECT_EQ(old.stored_run_keys(), std::set<std::string>{"a"});
+  }
+  meta_.files = {{"c.yaml", "seed: 1\n"}};
+  {
+    ResultsStore resumed(db(), ResultsStore::Mode::resume, meta_);
+    resumed.append({record("b", 0.2)});
+  }
+  ResultsStore migrated(db(), ResultsStore::Mode::read);
+  EXPECT_EQ(migrated.meta().files, meta_.files);  // the resumed campaign's files: the same hash
+  EXPECT_EQ(migrated.stored_run_keys().size(), 2u);
+  ASSERT_EQ(sqlite3_open(db().c_str(), &raw), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(raw, "SELECT value FROM campaign WHERE key = 'schema_version'", -1, &s, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(sqlite3_column_text(s, 0))), "2");
+  sqlite3_finalize(s);
+  sqlite3_close(raw);
 }
 
 TEST_F(ResultsStoreTest, ResumingAnotherCampaignIsRefused) {

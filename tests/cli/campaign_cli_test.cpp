@@ -349,4 +349,28 @@ TEST_F(CampaignCli, AFullDiskStopsWithItsCauseAndResumeCompletes) {
   EXPECT_EQ(digest(db), reference());
 }
 
+TEST_F(CampaignCli, ReplayFromAnotherDirectoryAndAfterAFileChanged) {
+  // As a user found it: a campaign run with a relative path failed to replay from another
+  // directory ("cannot open the file"), and after one file changed the replay said only that
+  // "(or a file it names) has changed".
+  const std::string quoted = fdi::test::shell_quote(fdi::test::fdibench_binary());
+  const auto in = [&](const fs::path& where, const std::string& args) {
+    return fdi::test::run_shell("cd " + fdi::test::shell_quote(where.string()) + " && " + quoted + " " + args,
+                                dir_ / "shell.err");
+  };
+  ASSERT_EQ(in(dir_, "run c.yaml --db r.db --quiet").exit_code, 0);
+  const std::string db = (dir_ / "r.db").string();
+  const std::string out = (dir_ / "replayed.csv").string();
+  std::ofstream(dir_ / "fault.yaml", std::ios::app) << "# edited after the campaign ran\n";
+  const std::string args = fdi::test::shell_quote(db) + " cruise/mc000/runaway --out " + fdi::test::shell_quote(out);
+  const CliResult stored = in(fs::temp_directory_path(), "replay " + args);
+  ASSERT_EQ(stored.exit_code, 0) << stored.err;
+  EXPECT_NE(stored.err.find("the replayed scores and history equal the stored ones"), std::string::npos) << stored.err;
+  const CliResult disk = in(dir_, "replay " + args + " --from-disk");
+  EXPECT_EQ(disk.exit_code, 1);
+  EXPECT_NE(disk.err.find("error: a file of the campaign has changed since " + db + " was written: fault.yaml\n"),
+            std::string::npos)
+      << disk.err;
+}
+
 }  // namespace campaign_cli_test

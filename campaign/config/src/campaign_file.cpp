@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "fdi/parsing/source_files.hpp"
 #include "fdi/config/campaign_spec.hpp"
 #include "fdi/config/flight_file.hpp"
 #include "fdi/config/parameters.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 std::string existing_file(MapDecoder& d, const std::string& key, const std::string& what) {
   const std::string p = resolve_path(d.file(), d.string(key));
-  if (!std::filesystem::is_regular_file(p)) d.fail_at(key, what + " not found: " + p);
+  if (!source_file_exists(p)) d.fail_at(key, what + " not found: " + p);
   return p;
 }
 

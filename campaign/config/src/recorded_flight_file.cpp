@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "fdi/parsing/source_files.hpp"
 #include "fdi/config/environment_file.hpp"
 #include "fdi/models/aircraft.hpp"
 #include "fdi/models/sensors/measurement_frame.hpp"
@@ -312,7 +313,7 @@ void decode_recorded_flight(MapDecoder& d, FlightSpec& f) {
                   ? RecordedKind::truth_csv
                   : RecordedKind::measurements_csv;
   rec->csv_file = resolve_path(f.file, source.string("file"));
-  if (!std::filesystem::is_regular_file(rec->csv_file))
+  if (!source_file_exists(rec->csv_file))
     source.fail_at("file", "file not found: " + rec->csv_file);
   const CsvReader csv(rec->csv_file);
 

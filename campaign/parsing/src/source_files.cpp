@@ -32,7 +32,7 @@ std::string read_source_file(const std::string& path) {
 bool source_file_exists(const std::string& path) {
   if (t_stored) return t_stored->count(path) > 0;
   std::error_code ec;
-  return std::filesystem::exists(path, ec);
+  return std::filesystem::is_regular_file(path, ec);
 }
 
 StoredFilesScope::StoredFilesScope(const SourceFiles& files) : previous_(t_stored) { t_stored = &files; }

@@ -1,28 +1,23 @@
 #include "fdi/runner/loaded_campaign.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include <fmt/format.h>
 
 #include "fdi/config/fault_file.hpp"
 #include "fdi/config/sensor_file.hpp"
+#include "fdi/parsing/source_files.hpp"
 #include "fdi/parsing/yaml_decoder.hpp"
+#include "fdi/recorded/recorded_flight.hpp"
 #include "campaign_checks.hpp"
 
 namespace fdi {
 namespace {
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The flight file and the aircraft file it names: both shape the runs.
-void append_text(std::string& text, const std::string& path) {
-  text += "\n--- " + path + "\n" + file_text(path);
+// A file the campaign is made of: its text joins the campaign's hash and is stored with the results
+// (fdibench replay reads it from there).
+void add_file(LoadedCampaign& c, const std::string& path) {
+  std::string text = read_source_file(path);
+  c.resolved_text += (c.resolved_text.empty() ? "--- " : "\n--- ") + path + "\n" + text;
+  c.files.emplace_back(path, std::move(text));
 }
 
 std::string scalar_label(const YAML::Node& n) { return n.Scalar(); }
@@ -82,14 +77,16 @@ YAML::Node expand_estimator_variants(const YAML::Node& estimators, const std::st
 LoadedCampaign load_campaign(const std::string& path) {
   LoadedCampaign c;
   c.spec = load_campaign_file(path);
-  c.resolved_text = "--- " + path + "\n" + file_text(path);
+  add_file(c, path);
   for (const auto& f : c.spec.flights) {
     c.flights.push_back(load_flight_file(f.file));
-    append_text(c.resolved_text, f.file);
-    append_text(c.resolved_text, c.flights.back().aircraft_file);
+    add_file(c, f.file);
+    add_file(c, c.flights.back().aircraft_file);
+    // A recorded flight's CSV shapes its runs as much as its YAML does.
+    if (c.flights.back().recorded) add_file(c, c.flights.back().recorded->csv_file);
   }
   c.sensors = load_sensor_file(c.spec.sensors_file);
-  append_text(c.resolved_text, c.spec.sensors_file);
+  add_file(c, c.spec.sensors_file);
   {
     const YAML::Node root = load_yaml_file(c.spec.estimators_file);
     MapDecoder d(root, c.spec.estimators_file, "");
@@ -97,13 +94,13 @@ LoadedCampaign load_campaign(const std::string& path) {
     d.finish();
     c.estimators = decode_estimators(expand_estimator_variants(seq, c.spec.estimators_file, "estimators"),
                                      c.spec.estimators_file, "estimators");
-    append_text(c.resolved_text, c.spec.estimators_file);
+    add_file(c, c.spec.estimators_file);
   }
   for (const auto& fc : c.spec.fault_cases) {
     FaultCase loaded;
     if (!fc.file.empty()) {
       loaded = load_fault_file(fc.file);
-      append_text(c.resolved_text, fc.file);
+      add_file(c, fc.file);
     }
     loaded.name = fc.name;
     c.fault_cases.push_back(std::move(loaded));

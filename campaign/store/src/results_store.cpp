@@ -17,7 +17,10 @@
 namespace fdi {
 namespace {
 
-constexpr int kSchemaVersion = 1;
+// 1: campaign, runs, scores, histories, timing. 2: + files (the campaign's files apart, for
+// replay). A version-1 database is read as it is and migrated when resumed (migrate_schema).
+constexpr int kSchemaVersion = 2;
+constexpr int kOldestSchemaVersion = 1;
 
 // RAII prepared statement.
 class Statement {
@@ -38,6 +41,15 @@ class Statement {
   Statement& bind(int i, double v) {
     sqlite3_bind_double(stmt_, i, v);
     return *this;
+  }
+  Statement& bind_blob(int i, const std::string& s) {  // bytes as they are, UTF-8 or not
+    sqlite3_bind_blob(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  std::string blob(int col) const {
+    const void* p = sqlite3_column_blob(stmt_, col);
+    return p ? std::string(static_cast<const char*>(p), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col)))
+             : std::string();
   }
   Statement& bind_int(int i, std::int64_t v) {
     sqlite3_bind_int64(stmt_, i, v);
@@ -78,6 +90,7 @@ CREATE TABLE IF NOT EXISTS scores (
   score TEXT NOT NULL, PRIMARY KEY (run_key, estimator));
 CREATE TABLE IF NOT EXISTS histories (run_key TEXT PRIMARY KEY, csv TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS timing (run_key TEXT PRIMARY KEY, cpu_s REAL NOT NULL);
+CREATE TABLE IF NOT EXISTS files (ordinal INTEGER PRIMARY KEY, path TEXT NOT NULL, text BLOB NOT NULL);
 )sql";
 
 }  // namespace
@@ -99,22 +112,47 @@ std::int64_t count_of(sqlite3* db, const char* sql) {
   return s.integer(0);
 }  // finalized: an open statement would hold a read transaction
 
+bool has_table(sqlite3* db, const std::string& name) {
+  Statement s(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = ?1");
+  s.bind(1, name);
+  s.step();
+  return s.integer(0) > 0;
+}
+
+std::vector<std::pair<std::string, std::string>> stored_files(sqlite3* db) {
+  std::vector<std::pair<std::string, std::string>> files;
+  if (!has_table(db, "files")) return files;  // schema version 1
+  Statement s(db, "SELECT path, text FROM files ORDER BY ordinal");
+  while (s.step()) files.emplace_back(s.text(0), s.blob(1));
+  return files;
+}
+
+void store_files(sqlite3* db, const std::vector<std::pair<std::string, std::string>>& files) {
+  Statement put(db, "INSERT INTO files (ordinal, path, text) VALUES (?1, ?2, ?3)");
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    put.bind_int(1, static_cast<std::int64_t>(i)).bind(2, files[i].first).bind_blob(3, files[i].second);
+    put.step();
+    put.reset();
+  }
+}
+
 // Refuses a database this fdibench cannot read, before anything is written to it.
 void check_schema_version(const std::string& path, const std::optional<std::string>& stored) {
-  if (stored == std::to_string(kSchemaVersion)) return;
   int version = 0;
   try {
     version = stored ? std::stoi(*stored) : 0;
   } catch (const std::exception&) {
   }
+  if (version >= kOldestSchemaVersion && version <= kSchemaVersion && stored == std::to_string(version)) return;
   if (version > kSchemaVersion) {
     throw StoreError(fmt::format(
-        "{} was written by a newer fdibench (results schema version {}; this one reads version {}): read or "
-        "resume it with that version; nothing was changed",
+        "{} was written by a newer fdibench (results schema version {}; this one reads versions 1 to {}): read "
+        "or resume it with that version; nothing was changed",
         path, version, kSchemaVersion));
   }
-  throw StoreError(fmt::format("{}: results schema version '{}' is not one this fdibench knows (it reads version {})",
-                               path, stored.value_or("none"), kSchemaVersion));
+  throw StoreError(fmt::format(
+      "{}: results schema version '{}' is not one this fdibench knows (it reads versions 1 to {})", path,
+      stored.value_or("none"), kSchemaVersion));
 }
 
 // A resumed database is checked whole before runs are added to it: a damaged one (truncated,
@@ -172,39 +210,46 @@ void ResultsStore::open_campaign(Mode mode, const CampaignMeta& meta) {
   const bool fresh = count_of(db_, "SELECT count(*) FROM sqlite_master") == 0;
   if (fresh && mode == Mode::read) throw StoreError(fmt::format("{}: an empty database, not fdibench results", path_));
   if (!fresh) {
-    // Checked before anything is written: another program's SQLite file or a newer fdibench's
-    // database is refused unchanged.
-    if (count_of(db_, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'campaign'") == 0 ||
-        !campaign_value(db_, "hash")) {
-      throw StoreError(fmt::format("{}: a SQLite database, but not fdibench results (no campaign record)", path_));
-    }
-    check_schema_version(path_, campaign_value(db_, "schema_version"));
+    // Every check before anything is written: another program's SQLite file, a newer fdibench's
+    // database, a damaged one, another campaign or shard are refused unchanged.
+    read_campaign_record();
+    if (mode == Mode::resume) check_resumable(meta);
   }
-  if (mode != Mode::read) {
-    if (!fresh) check_intact(db_);
-    exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA synchronous=NORMAL");
-    exec(kSchema);
-  }
+  if (mode == Mode::read) return;
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=NORMAL");
+  exec(kSchema);
   if (fresh) {
     write_campaign_record(meta);
-    return;
+  } else {
+    migrate_schema(meta);
   }
-  const std::string stored_hash = *campaign_value(db_, "hash");
-  if (mode == Mode::resume && stored_hash != meta.hash) {
-    throw StoreError(fmt::format(
-        "{} holds another campaign (hash {}, this one {}): it cannot be resumed; use another --db, or "
-        "--force to delete it",
-        path_, stored_hash, meta.hash));
+}
+
+void ResultsStore::read_campaign_record() {
+  if (!has_table(db_, "campaign") || !campaign_value(db_, "hash")) {
+    throw StoreError(fmt::format("{}: a SQLite database, but not fdibench results (no campaign record)", path_));
   }
+  check_schema_version(path_, campaign_value(db_, "schema_version"));
   meta_.campaign_file = campaign_value(db_, "campaign_file").value_or("");
   meta_.campaign_text = campaign_value(db_, "campaign_text").value_or("");
-  meta_.hash = stored_hash;
+  meta_.hash = *campaign_value(db_, "hash");
   meta_.seed = std::stoull(campaign_value(db_, "seed").value_or("0"));
   meta_.version = campaign_value(db_, "version").value_or("");
   meta_.shard = campaign_value(db_, "shard").value_or("");
-  if (mode == Mode::resume && meta_.shard != meta.shard) {
-    throw StoreError(fmt::format("{} holds shard '{}', not '{}'", path_, meta_.shard, meta.shard));
+  meta_.files = stored_files(db_);
+}
+
+void ResultsStore::check_resumable(const CampaignMeta& resumed) const {
+  check_intact(db_);
+  if (meta_.hash != resumed.hash) {
+    throw StoreError(fmt::format(
+        "{} holds another campaign (hash {}, this one {}): it cannot be resumed; use another --db, or "
+        "--force to delete it",
+        path_, meta_.hash, resumed.hash));
+  }
+  if (meta_.shard != resumed.shard) {
+    throw StoreError(fmt::format("{} holds shard '{}', not '{}'", path_, meta_.shard, resumed.shard));
   }
 }
 
@@ -225,6 +270,22 @@ void ResultsStore::write_campaign_record(const CampaignMeta& meta) {
     put.step();
     put.reset();
   }
+  store_files(db_, meta.files);
+  transaction.commit();
+}
+
+void ResultsStore::migrate_schema(const CampaignMeta& resumed) {
+  if (campaign_value(db_, "schema_version") == std::to_string(kSchemaVersion)) return;
+  // 1 -> 2: the files table exists now (kSchema). Its texts are those of the campaign being
+  // resumed: the hashes are equal, so the files are the ones the stored runs were made with.
+  SqliteTransaction transaction(db_);
+  if (meta_.files.empty()) {
+    store_files(db_, resumed.files);
+    meta_.files = resumed.files;
+  }
+  Statement s(db_, "UPDATE campaign SET value = ?1 WHERE key = 'schema_version'");
+  s.bind(1, std::to_string(kSchemaVersion));
+  s.step();
   transaction.commit();
 }
 

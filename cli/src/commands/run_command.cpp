@@ -1,5 +1,6 @@
 // fdibench run / validate / report / replay: a campaign from its file to its tables.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -68,6 +69,7 @@ CampaignMeta meta_of(const LoadedCampaign& c, const std::string& shard) {
   m.seed = c.spec.seed;
   m.version = FDI_VERSION;
   m.shard = shard;
+  m.files = c.files;
   return m;
 }
 
@@ -257,6 +259,7 @@ Command add_report_command(CLI::App& app) {
 Command add_replay_command(CLI::App& app) {
   struct Opt {
     std::string db, run, out;
+    bool from_disk = false;
   };
   auto o = std::make_shared<Opt>();
   CLI::App* sub = app.add_subcommand("replay", "Rerun one stored run exactly and write its time history as CSV");
@@ -264,17 +267,27 @@ Command add_replay_command(CLI::App& app) {
   sub->add_option("run", o->run, "Run key (fdibench list DB --runs)")->required();
   sub->add_option("--out", o->out, "Output CSV: t, truth, the three sensors of V_tas, alpha, beta, every estimator's columns")
       ->required();
+  sub->add_flag("--from-disk", o->from_disk,
+                "Read the campaign's files from the disk, not from the texts stored in the database: refused, "
+                "naming each file that changed, unless they are the stored ones");
   sub->footer(
-      "The campaign is read again from the file the database names; its files must be unchanged\n"
-      "(same hash), so that the replay is the stored run. The replayed scores (and the history, when\n"
-      "the campaign stored this run's) are compared with the stored ones bit for bit: exit 1 if they\n"
-      "differ (the CSV is written all the same).");
+      "The campaign is read from the texts of its files that the database stored when it ran, so a\n"
+      "replay works from any directory and after the files changed on disk (--from-disk checks them\n"
+      "instead; a database written before fdibench stored the texts replays from the disk, whose\n"
+      "files must be unchanged). The replayed scores (and the history, when the campaign stored this\n"
+      "run's) are compared with the stored ones bit for bit: exit 1 if they differ (the CSV is\n"
+      "written all the same).");
   return [o]() -> int {
     const ResultsStore store(o->db, ResultsStore::Mode::read);
-    const Replay replay = replay_run(store, o->run);
+    const Replay replay = replay_run(store, o->run, o->from_disk ? ReplayFiles::disk : ReplayFiles::stored);
+    if (!o->from_disk && !replay.from_stored_files)
+      std::cerr << "note: " << o->db << " stores no file texts (written by an older fdibench): replaying from the disk\n";
     if (replay.status == Replay::Status::campaign_changed) {
-      std::cerr << fmt::format("error: {} (or a file it names) has changed since {} was written; replay needs the same files\n",
-                               store.meta().campaign_file, o->db);
+      std::cerr << fmt::format("error: {} changed since {} was written: {}\n",
+                               replay.changed_files.size() == 1 ? "a file of the campaign has" : "files of the campaign have",
+                               o->db, fmt::join(replay.changed_files, ", "));
+      if (!store.meta().files.empty())
+        std::cerr << "the replay without --from-disk flies the run from the texts stored in the database\n";
       return kExitFailure;
     }
     if (replay.status == Replay::Status::no_such_run) {

@@ -16,6 +16,7 @@ using SourceFiles = std::map<std::string, std::string>;
 // Throws ConfigError(path, ...): "cannot open the file", "not a regular file", or "not among the
 // files stored in the results database".
 std::string read_source_file(const std::string& path);
+// Whether read_source_file(path) finds a file: stored, or a regular file on disk.
 bool source_file_exists(const std::string& path);
 
 // While it lives, read_source_file on this thread reads `files` only, never the disk (a scope on

@@ -1,8 +1,9 @@
 #pragma once
 // A campaign with every file it names read and checked: what `fdibench validate` proves and what
 // `fdibench run` runs. Its text (the campaign file and every file it includes, in order) is what
-// the results database's hash identifies.
+// the results database's hash identifies, and what it stores for fdibench replay.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fdi/config/campaign_spec.hpp"
@@ -20,6 +21,10 @@ struct LoadedCampaign {
   std::vector<EstimatorSpec> estimators;  // variants expanded: "aekf[window=50]"
   std::vector<FaultCase> fault_cases;     // index as spec.fault_cases; fault-free sets empty
   std::string resolved_text;              // every file's text, for the campaign hash
+  // The same files apart, in the order read: (path as the loaders name it, text). The campaign
+  // file, each flight's file, its aircraft file and a recorded flight's CSV, the sensors, the
+  // estimators, each fault file.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 // Throws ConfigError for any problem in any file, before anything runs.

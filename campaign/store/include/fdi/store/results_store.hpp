@@ -19,6 +19,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 struct sqlite3;
@@ -40,6 +41,10 @@ struct CampaignMeta {
   std::uint64_t seed = 0;
   std::string version;        // fdibench version
   std::string shard;          // "K/N", or empty
+  // Every file of the campaign apart, (path as the loaders name it, text), in the order read:
+  // fdibench replay reads them from here, from any directory and after a file changed on disk.
+  // Empty in a database written before they were stored (campaign_text holds them joined).
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 struct StoredScore {
@@ -105,7 +110,11 @@ class ResultsStore {
   // After the file is open: a new database gets the campaign record, an existing one is checked
   // (fdibench results, the schema, intact when resumed, the same campaign and shard) and read.
   void open_campaign(Mode mode, const CampaignMeta& meta);
+  void read_campaign_record();                              // into meta_
+  void check_resumable(const CampaignMeta& resumed) const;  // intact, same hash and shard
   void write_campaign_record(const CampaignMeta& meta);
+  // A database of an older schema version, resumed: brought to this version in one transaction.
+  void migrate_schema(const CampaignMeta& resumed);
   std::string path_;
   sqlite3* db_ = nullptr;
   std::unique_ptr<database_file::WriterLock> lock_;  // writer modes: no second writer
