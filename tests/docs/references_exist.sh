@@ -18,10 +18,14 @@ for skipped in "$@"; do
 done
 
 sources() {
+  # $prune is split into words but not globbed (set -f): './build*' is find's pattern, and the
+  # shell would expand it to the build trees themselves once there are two (build, build-sanitize).
   # shellcheck disable=SC2086
+  set -f
   find . \( $prune \) -prune -o -type f \( -name '*.md' -o -name '*.cpp' -o -name '*.hpp' \
     -o -name '*.in' -o -name '*.yaml' -o -name '*.py' -o -name '*.sh' -o -name '*.cmake' \
     -o -name CMakeLists.txt -o -name Makefile \) -print | sed 's|^\./||' | sort
+  set +f
 }
 
 # file:line:reference, one a line. URLs and other repositories' paths are matched whole, so that
