@@ -11,7 +11,7 @@ endif
 FDIBENCH = $(BUILD_DIR)/cli/fdibench
 OUT ?= out
 
-.PHONY: deps configure build run test bench clean
+.PHONY: deps configure build run test soak bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -42,6 +42,12 @@ run: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# Random kills: 20 SIGKILLs of a campaign (some inside a commit), of its shards and of a merge, each
+# resumed, ending with the digest of an uninterrupted run (tests/soak/soak.sh; SOAK_SEED draws the moments).
+SOAK_SEED ?= 1
+soak: build
+	@bash tests/soak/soak.sh $(FDIBENCH) --kills 20 --seed $(SOAK_SEED)
 
 bench: build
 	$(BUILD_DIR)/bench/fdibench_bench

@@ -72,6 +72,11 @@ add_test(NAME architecture.arrows_fail_on_an_upward_include
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_arrows.sh ${CMAKE_CURRENT_SOURCE_DIR}/architecture/upward-include)
 set_tests_properties(architecture.arrows_fail_on_an_upward_include PROPERTIES WILL_FAIL TRUE)
 
+# Random kills (tests/soak/soak.sh; `make soak` runs the full 20): 5 SIGKILLs of a 400-run campaign,
+# of its shards and of their merge, each resumed, ending with the digest of an uninterrupted run.
+add_test(NAME soak.short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.sh $<TARGET_FILE:fdibench> --kills 5)
+set_tests_properties(soak.short PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
+
 # bench/compare.sh, the two-commit speed comparison: its summary on a fixture whose medians and
 # per-pair ratios are worked out by hand (A 100, 110, 90 against B 50, 60, 48: medians 100 and
 # 50, ratio 0.5; per pair 0.5, 0.5455, 0.5333), its refusals, and its help.

@@ -1,10 +1,16 @@
+#include <filesystem>
 #include <set>
 
 #include <fmt/format.h>
 
+#include "database_file.hpp"
 #include "fdi/store/results_store.hpp"
 
 namespace fdi {
+namespace {
+void merge_into(const std::string& out_path, const CampaignMeta& meta,
+                const std::vector<std::unique_ptr<ResultsStore>>& in, const std::vector<std::string>& inputs);
+}  // namespace
 
 void merge_results(const std::string& out_path, const std::vector<std::string>& inputs) {
   if (inputs.empty()) throw StoreError("merge: no input databases");
@@ -22,6 +28,27 @@ void merge_results(const std::string& out_path, const std::vector<std::string>& 
   }
   CampaignMeta meta = first;
   meta.shard.clear();
+  // Written beside OUT and renamed to it once whole: a merge that is killed or fails leaves no OUT
+  // that looks complete; its partial file, an fdibench database, is ours to remove on the next try.
+  database_file::check_is_file_path(out_path);
+  if (std::filesystem::exists(out_path))
+    throw StoreError(fmt::format("{} already exists: merge creates a new database; remove it or name another", out_path));
+  const std::string partial = out_path + ".partial";
+  database_file::remove_results_database(partial);
+  try {
+    merge_into(partial, meta, in, inputs);
+  } catch (...) {
+    std::error_code ec;
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(partial + suffix, ec);
+    throw;
+  }
+  std::filesystem::rename(partial, out_path);
+}
+
+namespace {
+
+void merge_into(const std::string& out_path, const CampaignMeta& meta,
+                const std::vector<std::unique_ptr<ResultsStore>>& in, const std::vector<std::string>& inputs) {
   ResultsStore out(out_path, ResultsStore::Mode::create, meta);
   std::set<std::string> seen;
   bool all_finished = true;
@@ -45,6 +72,8 @@ void merge_results(const std::string& out_path, const std::vector<std::string>& 
     for (const auto& s : in) latest = std::max(latest, *s->finished_at());
     out.mark_finished(latest);
   }
-}
+}  // closed: the WAL is checkpointed into the file before it is renamed
+
+}  // namespace
 
 }  // namespace fdi

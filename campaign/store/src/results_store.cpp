@@ -3,6 +3,10 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -193,6 +197,8 @@ ResultsStore::ResultsStore(const std::string& path, Mode mode, const CampaignMet
     throw StoreError(fmt::format("{}: cannot open the results database: {}", path, why));
   }
   sqlite3_busy_timeout(db_, 5000);
+  if (const char* delay = std::getenv("FDIBENCH_TEST_COMMIT_DELAY_MS"); delay && mode != Mode::read)
+    commit_delay_ms_ = std::max(0, std::atoi(delay));
   // Runs are appended and read in key order: 1 MB of page cache (half the default) keeps the
   // memory of a large campaign flat at no measurable cost (bench/README.md, peak_rss).
   exec("PRAGMA cache_size=-1024");
@@ -350,7 +356,12 @@ void ResultsStore::append(const std::vector<StoredRun>& batch) {
       time.reset();
     }
   }
+  if (commit_delay_ms_ > 0) {
+    std::fprintf(stderr, "fdibench-test: committing %zu runs\n", batch.size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(commit_delay_ms_));
+  }
   transaction.commit();
+  if (commit_delay_ms_ > 0) std::fprintf(stderr, "fdibench-test: committed\n");
 }
 
 void ResultsStore::mark_finished(const std::string& end_time_utc) {

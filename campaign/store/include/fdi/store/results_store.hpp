@@ -119,6 +119,10 @@ class ResultsStore {
   sqlite3* db_ = nullptr;
   std::unique_ptr<database_file::WriterLock> lock_;  // writer modes: no second writer
   CampaignMeta meta_;
+  // Test hook (tests/soak/): FDIBENCH_TEST_COMMIT_DELAY_MS=N holds each batch's transaction open
+  // N ms before its COMMIT and says so on stderr, so that a soak test's kills land inside commits
+  // by design, not by chance. Unset in use: 0.
+  int commit_delay_ms_ = 0;
 };
 
 // The campaign-text hash stored with the results: FNV-1a 64 of the text, as 16 hex digits.
