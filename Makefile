@@ -47,7 +47,7 @@ test: build
 # resumed, ending with the digest of an uninterrupted run (tests/soak/soak.sh; SOAK_SEED draws the moments).
 SOAK_SEED ?= 1
 soak: build
-	@bash tests/soak/soak.sh $(FDIBENCH) --kills 20 --seed $(SOAK_SEED)
+	@bash tests/soak/soak.sh $(FDIBENCH) --kills 20 --samples 1000 --seed $(SOAK_SEED)
 
 bench: build
 	$(BUILD_DIR)/bench/fdibench_bench
