@@ -94,6 +94,27 @@ const std::vector<BadRecordedCase>& bad_files() {
        ": row 4, column \"h\": altitude 25000 m outside the atmosphere model ([-1000, 20000] m), "
        "which gives Ps and Ts where the file has none",
        "csv_altitude_outside_atmosphere.csv"},
+      // A sign or a unit that every format check passes (truth_plausibility.hpp).
+      {"truth_fz_load_factor_sign.yaml",
+       ": column \"fz_cg\": the specific force along gravity, f . g_hat (body axes, from phi and theta), has a "
+       "median of +0.996 g over the file; in any flight it is about -1 g ([-1.5, -0.6] g accepted): +1 g is the "
+       "load factor's sign: the specific force is the acceleration minus gravity, about -1 g along gravity, so "
+       "fz_cg = -n_z g in level flight (negate the column)",
+       "truth_fz_load_factor_sign.csv"},
+      {"truth_fz_in_g.yaml",
+       ": column \"fz_cg\": the specific force along gravity, f . g_hat (body axes, from phi and theta), has a "
+       "median of -0.102 g over the file; in any flight it is about -1 g ([-1.5, -0.6] g accepted): a specific "
+       "force in g read as m/s2 (give the column unit: g)",
+       "truth_fz_in_g.csv"},
+      {"truth_alpha_in_degrees.yaml",
+       ": column \"alpha\": alpha differs from theta - gamma (gamma the flight-path angle of vn, ve, vd) by a "
+       "median of +163.3 deg on the wings-level rows, more than the 8 deg a vertical wind explains (median alpha "
+       "166.2 deg): alpha in degrees read as radians (give the column unit: deg)",
+       "truth_alpha_in_degrees.csv"},
+      {"truth_vtas_in_knots.yaml",
+       ": column \"V_tas\": V_tas differs from the ground speed |(vn, ve, vd)| by a median of 223.0 m/s (V_tas / "
+       "ground speed 1.94); no wind is stronger than 120 m/s: V_tas in kt read as m/s (give the column unit: kt)",
+       "truth_vtas_in_knots.csv"},
       // Missing columns: named by the map key, with the file.
       {"csv_missing_required.yaml",
        ":3:9: source: no column for 'alpha' in " + resolved_path("csv_missing_required.csv") +

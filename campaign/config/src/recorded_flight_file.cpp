@@ -13,6 +13,7 @@
 #include "fdi/config/environment_file.hpp"
 #include "fdi/models/aircraft.hpp"
 #include "fdi/models/sensors/measurement_frame.hpp"
+#include "fdi/recorded/truth_plausibility.hpp"
 #include "fdi/recorded/central_difference.hpp"
 #include "fdi/recorded/recorded_flight.hpp"
 #include "fdi/recorded/truth_columns.hpp"
@@ -262,6 +263,9 @@ void complete_truth(RecordedFlight& rec, const FlightSpec& f, const CsvReader& c
     const RecordedColumn& h = rec.columns[static_cast<size_t>(rec.find("h"))];
     check_altitudes(h, ctx.atmosphere, csv, *csv.find(h.column));
   }
+  // A wrong sign or unit that every format check passes (truth_plausibility.hpp).
+  if (const auto p = truth_plausibility_problem(rec, ctx.gravity_mps2))
+    csv.fail(fmt::format("column \"{}\": {}", p->column, p->message));
   // Without the angular acceleration (the IRU's lever-arm term needs it), differentiate the
   // rates: second order, stated in docs/recorded-flights.md.
   if (rec.find("pdot") < 0) {
