@@ -1,9 +1,11 @@
 # Thin wrapper around CMake + Ninja. `make run` and `make test` are the quick start.
 SANITIZE ?= 0
 JOBS ?= $(shell nproc)
+# The sanitizer builds are optimized (-O2 -g): unoptimized Eigen and SUNDIALS would make the
+# tests tens of times slower (an access that -O2 removes is not checked; the rest is).
 ifeq ($(SANITIZE),1)
   BUILD_DIR ?= build-sanitize
-  CMAKE_FLAGS += -DFDI_SANITIZE=ON -DFDI_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=Debug
+  CMAKE_FLAGS += -DFDI_SANITIZE=ON -DFDI_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
 else
   BUILD_DIR ?= build
   CMAKE_FLAGS += -DCMAKE_BUILD_TYPE=Release

@@ -269,7 +269,7 @@ TEST_F(ResultsStoreTest, ResumingAnotherProgramsDatabaseChangesNothing) {
 }
 
 TEST_F(ResultsStoreTest, TheCampaignFilesAreStoredByteForByte) {
-  meta_.files = {{"c.yaml", "seed: 1\n"}, {"data/recorded.csv", std::string("t,x\n0,\xe9\xff\x00z\n", 14)}};
+  meta_.files = {{"c.yaml", "seed: 1\n"}, {"data/recorded.csv", std::string("t,x\n0,\xe9\xff\x00z\n", 11)}};
   { ResultsStore store(db(), ResultsStore::Mode::create, meta_); }
   EXPECT_EQ(ResultsStore(db(), ResultsStore::Mode::read).meta().files, meta_.files);  // not UTF-8, a NUL: kept
 }

@@ -352,8 +352,9 @@ TEST(B747Aero, MachScheduleIsContinuous) {
       SCOPED_TRACE(m);
       EXPECT_LT((coefficient_vector(aero, m + e, k) - coefficient_vector(aero, m - e, k)).lpNorm<Eigen::Infinity>(), 1e-7);
       // Left and right slopes agree (to the O(h) of one-sided differences).
-      const auto left = (coefficient_vector(aero, m, k) - coefficient_vector(aero, m - h, k)) / h;
-      const auto right = (coefficient_vector(aero, m + h, k) - coefficient_vector(aero, m, k)) / h;
+      // eval(): an Eigen expression held by auto would refer to the temporaries it was made of.
+      const auto left = ((coefficient_vector(aero, m, k) - coefficient_vector(aero, m - h, k)) / h).eval();
+      const auto right = ((coefficient_vector(aero, m + h, k) - coefficient_vector(aero, m, k)) / h).eval();
       EXPECT_LT((left - right).lpNorm<Eigen::Infinity>(), 1e-3);
     }
     // No jump anywhere: a fine sweep changes no coefficient by more than a bounded slope allows.
