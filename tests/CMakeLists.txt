@@ -1,5 +1,12 @@
 include(GoogleTest)
 
+# A test's time limit: AddressSanitizer makes the campaign tests about ten times slower (the Van
+# Eykeren & Chu guard campaign took more than 300 s under it).
+set(fdi_test_timeout_s 300)
+if(FDI_SANITIZE)
+  set(fdi_test_timeout_s 1800)
+endif()
+
 # One test executable per folder; every *.cpp in the folder is part of it.
 function(fdi_test_suite name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -22,7 +29,7 @@ function(fdi_test_suite name folder)
   # A test that gtest reports as skipped fails: no test here is skipped on purpose, and an
   # exception in SetUpTestSuite (a missing scenario file, say) makes gtest skip the suite's tests,
   # which CMake's default SKIP_REGULAR_EXPRESSION would count as not run, not as failed.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${fdi_test_timeout_s}
     SKIP_REGULAR_EXPRESSION "fdibench-no-test-is-skipped" FAIL_REGULAR_EXPRESSION "SKIPPED")
 endfunction()
 

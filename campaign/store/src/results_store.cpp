@@ -199,10 +199,11 @@ ResultsStore::ResultsStore(const std::string& path, Mode mode, const CampaignMet
   sqlite3_busy_timeout(db_, 5000);
   if (const char* delay = std::getenv("FDIBENCH_TEST_COMMIT_DELAY_MS"); delay && mode != Mode::read)
     commit_delay_ms_ = std::max(0, std::atoi(delay));
-  // Runs are appended and read in key order: 1 MB of page cache (half the default) keeps the
-  // memory of a large campaign flat at no measurable cost (bench/README.md, peak_rss).
-  exec("PRAGMA cache_size=-1024");
   try {
+    // Runs are appended and read in key order: 1 MB of page cache (half the default) keeps the
+    // memory of a large campaign flat at no measurable cost (bench/README.md, peak_rss). Inside
+    // the try: on a file that is not a database this already fails, and the connection is closed.
+    exec("PRAGMA cache_size=-1024");
     open_campaign(mode, meta);
   } catch (...) {
     sqlite3_close(db_);
