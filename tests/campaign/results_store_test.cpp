@@ -305,6 +305,23 @@ TEST_F(ResultsStoreTest, AVersionOneDatabaseIsReadAndMigratedWhenResumed) {
   sqlite3_close(raw);
 }
 
+TEST_F(ResultsStoreTest, AFailedMergeLeavesNoOutputAndAnExistingOneIsRefused) {
+  CampaignMeta shard1 = meta_, shard2 = meta_;
+  shard1.shard = "1/2";
+  shard2.shard = "2/2";
+  { ResultsStore s(db("s1.db"), ResultsStore::Mode::create, shard1); s.append({record("a", 0.1)}); }
+  { ResultsStore s(db("s2.db"), ResultsStore::Mode::create, shard2); s.append({record("a", 0.2)}); }
+  // The same run in both shards: refused after the first was copied, and nothing is left.
+  EXPECT_EQ(error_of([&] { merge_results(db("out.db"), {db("s1.db"), db("s2.db")}); }),
+            db("s2.db") + ": run a is also in another input");
+  for (const char* f : {"out.db", "out.db.partial", "out.db.partial-wal", "out.db.partial-shm"})
+    EXPECT_FALSE(fs::exists(db(f))) << f;
+  std::ofstream(db("out.db")) << "mine";
+  EXPECT_EQ(error_of([&] { merge_results(db("out.db"), {db("s1.db")}); }),
+            db("out.db") + " already exists: merge creates a new database; remove it or name another");
+  EXPECT_EQ(bytes_of(db("out.db")), "mine");
+}
+
 TEST_F(ResultsStoreTest, ResumingAnotherCampaignIsRefused) {
   { ResultsStore store(db(), ResultsStore::Mode::create, meta_); }
   CampaignMeta other = meta_;

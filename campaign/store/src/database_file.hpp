@@ -18,6 +18,10 @@ bool is_results_database(const std::string& path, std::string& why);
 // no file can be created in its directory (the new database could not be written).
 void remove_results_database(const std::string& path);
 
+// Removes the database files at `path` (it, -wal, -shm) without any check: for a file this process
+// made and failed to finish (merge's partial output).
+void remove_database_files(const std::string& path) noexcept;
+
 // An exclusive advisory lock (flock) on the database file for as long as a store writes to it: a
 // second `fdibench run` or `merge` on the same file is refused instead of interleaving its
 // transactions with the first one's. The kernel drops it when the process ends, a SIGKILL

@@ -38,8 +38,7 @@ void merge_results(const std::string& out_path, const std::vector<std::string>& 
   try {
     merge_into(partial, meta, in, inputs);
   } catch (...) {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(partial + suffix, ec);
+    database_file::remove_database_files(partial);
     throw;
   }
   std::filesystem::rename(partial, out_path);
