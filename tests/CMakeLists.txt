@@ -40,7 +40,7 @@ fdi_test_suite(fdi_models_tests models fdi_models fdi_estimators fdi_config)
 fdi_test_suite(fdi_estimators_tests estimators fdi_estimators fdi_models fdi_config)
 fdi_test_suite(fdi_campaign_tests campaign fdi_campaign)
 fdi_test_suite(fdi_analysis_tests analysis fdi_analysis nlohmann_json::nlohmann_json)
-fdi_test_suite(fdi_cli_tests cli fdi_campaign nlohmann_json::nlohmann_json)
+fdi_test_suite(fdi_cli_tests cli fdi_campaign nlohmann_json::nlohmann_json SQLite::SQLite3)
 fdi_test_suite(fdi_alloc_tests alloc fdi_config fdi_recorded)
 
 # The one replacement of the global operator new (plain and aligned), counting the heap

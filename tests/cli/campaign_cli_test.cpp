@@ -21,6 +21,7 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include "cli_runner.hpp"
 #include "numeric_csv.hpp"
@@ -371,6 +372,18 @@ TEST_F(CampaignCli, ReplayFromAnotherDirectoryAndAfterAFileChanged) {
   EXPECT_NE(disk.err.find("error: a file of the campaign has changed since " + db + " was written: fault.yaml\n"),
             std::string::npos)
       << disk.err;
+  // Stored texts that do not give the stored hash (here the hash altered): no file to name, so
+  // the replay says what that means instead of an empty list.
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "UPDATE campaign SET value = '0000000000000000' WHERE key = 'hash'", nullptr, nullptr,
+                         nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  const CliResult altered = in(dir_, "replay " + args);
+  EXPECT_EQ(altered.exit_code, 1);
+  EXPECT_NE(altered.err.find("error: " + db + "'s stored files do not give its campaign's hash"), std::string::npos)
+      << altered.err;
 }
 
 }  // namespace campaign_cli_test

@@ -282,6 +282,13 @@ Command add_replay_command(CLI::App& app) {
     const Replay replay = replay_run(store, o->run, o->from_disk ? ReplayFiles::disk : ReplayFiles::stored);
     if (!o->from_disk && !replay.from_stored_files)
       std::cerr << "note: " << o->db << " stores no file texts (written by an older fdibench): replaying from the disk\n";
+    if (replay.status == Replay::Status::campaign_changed && replay.changed_files.empty()) {
+      // The same texts, another hash: the campaign is read as a different set of files or text.
+      std::cerr << fmt::format("error: {}'s stored files do not give its campaign's hash: this fdibench reads a "
+                               "campaign differently from the one that wrote it (fdibench {}); replay with that version\n",
+                               o->db, store.meta().version);
+      return kExitFailure;
+    }
     if (replay.status == Replay::Status::campaign_changed) {
       std::cerr << fmt::format("error: {} changed since {} was written: {}\n",
                                replay.changed_files.size() == 1 ? "a file of the campaign has" : "files of the campaign have",
