@@ -125,13 +125,13 @@ done
 echo "soak: shards: $((2 * ((kills + 1) / 2))) kills, $in_commit inside a commit, $early after the shard had finished"
 in_commit=0 early=0
 for ((k = 1; k <= 3; ++k)); do
-  finished_before=$early
   kill_one "merge-$k.err" merge merged.db shard-1.db shard-2.db
-  if [[ -e merged.db && $early -eq $finished_before ]]; then
-    echo "soak: FAILED: a killed merge left merged.db (it should be written as merged.db.partial, renamed once whole)"
+  # A killed merge leaves no merged.db, or (killed after its rename) a whole one; never a part.
+  if [[ -e merged.db && "$(digest merged.db)" != "$reference" ]]; then
+    echo "soak: FAILED: a killed merge left an incomplete merged.db (it is written as merged.db.partial and renamed once whole)"
     failures=$((failures + 1))
   fi
-  rm -f merged.db  # a merge that finished before its kill: made again
+  rm -f merged.db merged.db-wal merged.db-shm  # made again below
 done
 echo "soak: merge: 3 kills, $in_commit inside a commit, $early after the merge had finished"
 "$fdibench" merge merged.db shard-1.db shard-2.db > /dev/null
