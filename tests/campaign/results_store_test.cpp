@@ -257,6 +257,22 @@ TEST_F(ResultsStoreTest, ANewerSchemaIsRefusedUnchanged) {
             db() + ": results schema version 'two' is not one this fdibench knows (it reads versions 1 to 2)");
 }
 
+TEST_F(ResultsStoreTest, AStoredSeedThatIsNotAWholeNumberIsNamed) {
+  { ResultsStore store(db(), ResultsStore::Mode::create, meta_); store.append({record("a", 0.1)}); }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(db().c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "UPDATE runs SET seed = '12x'", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  const ResultsStore store(db(), ResultsStore::Mode::read);
+  EXPECT_EQ(error_of([&] { (void)store.runs(); }),
+            db() + ": the stored run seed '12x' is not a whole number: the database was altered or damaged");
+  ASSERT_EQ(sqlite3_open(db().c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "UPDATE campaign SET value = '' WHERE key = 'seed'", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+  EXPECT_EQ(error_of([&] { ResultsStore s(db(), ResultsStore::Mode::read); }),
+            db() + ": the stored campaign seed '' is not a whole number: the database was altered or damaged");
+}
+
 TEST_F(ResultsStoreTest, ResumingAnotherProgramsDatabaseChangesNothing) {
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open(db("other.sqlite").c_str(), &raw), SQLITE_OK);

@@ -73,7 +73,7 @@ class TuneRerunTest : public ::testing::Test {
     RunnerOptions o;
     o.threads = 2;
     EXPECT_EQ(run_campaign(c, *table_, store, o).failed, 0u);
-    return tuning_runs(store.runs(), kept.front().name);
+    return tuning_runs(store.runs(), kept.front().name, store.path());
   }
 
   static LoadedCampaign* base_;

@@ -32,7 +32,7 @@ void for_each_record(const ResultsStore& store, const std::function<void(const R
           return;
         }
         for (const auto& e : r.estimators) {
-          const RunScore score = score_from_json(e.score_json);
+          const RunScore score = stored_score(store.path(), r, e);
           RunRecord rec;
           rec.flight = r.flight;
           rec.fault_case = r.fault_case;
@@ -98,7 +98,7 @@ std::vector<EstimationRecord> estimation_records(const ResultsStore& store) {
             estimators.push_back(e.estimator);
           EstimationRecord rec = base;
           rec.estimator = e.estimator;
-          rec.errors = score_from_json(e.score_json).estimation;
+          rec.errors = stored_score(store.path(), r, e).estimation;
           out.push_back(std::move(rec));
         }
       },

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +26,21 @@ namespace {
 // replay). A version-1 database is read as it is and migrated when resumed (migrate_schema).
 constexpr int kSchemaVersion = 2;
 constexpr int kOldestSchemaVersion = 1;
+
+// A whole number the database stores as text (a seed, which SQLite's integers could not hold
+// above 2^63): an altered or damaged record is refused by name, never read as 0 or thrown as a
+// bare std::invalid_argument.
+std::uint64_t stored_whole_number(sqlite3* db, const char* what, const std::string& text) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || stop != end) {
+    const char* file = sqlite3_db_filename(db, "main");
+    throw StoreError(fmt::format("{}: the stored {} '{}' is not a whole number: the database was altered or damaged",
+                                 file && *file ? file : "results database", what, text));
+  }
+  return v;
+}
 
 // RAII prepared statement.
 class Statement {
@@ -76,6 +92,7 @@ class Statement {
   }
   double real(int col) const { return sqlite3_column_double(stmt_, col); }
   std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
+  std::uint64_t whole_number(int col, const char* what) const { return stored_whole_number(db_, what, text(col)); }
   bool is_null(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
 
  private:
@@ -241,7 +258,7 @@ void ResultsStore::read_campaign_record() {
   meta_.campaign_file = campaign_value(db_, "campaign_file").value_or("");
   meta_.campaign_text = campaign_value(db_, "campaign_text").value_or("");
   meta_.hash = *campaign_value(db_, "hash");
-  meta_.seed = std::stoull(campaign_value(db_, "seed").value_or("0"));
+  meta_.seed = stored_whole_number(db_, "campaign seed", campaign_value(db_, "seed").value_or("0"));
   meta_.version = campaign_value(db_, "version").value_or("");
   meta_.shard = campaign_value(db_, "shard").value_or("");
   meta_.files = stored_files(db_);
@@ -396,7 +413,7 @@ StoredRun run_of(const Statement& r) {
   rec.sample = r.text(2);
   rec.fault_case = r.text(3);
   rec.parameters_json = r.text(4);
-  rec.seed = std::stoull(r.text(5));
+  rec.seed = r.whole_number(5, "run seed");
   rec.ok = r.integer(6) != 0;
   rec.error = r.text(7);
   rec.cpu_s = r.real(8);

@@ -147,4 +147,13 @@ RunScore score_from_json(const std::string& text) {
   return s;
 }
 
+RunScore stored_score(const std::string& db, const StoredRun& run, const StoredScore& score) {
+  try {
+    return score_from_json(score.score_json);
+  } catch (const std::invalid_argument& e) {
+    throw StoreError(db + ": run " + run.run_key + ", estimator " + score.estimator + ": " + e.what() +
+                     ": the database was altered or damaged (rerun the campaign, or restore the file)");
+  }
+}
+
 }  // namespace fdi

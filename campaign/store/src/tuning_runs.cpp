@@ -23,7 +23,8 @@ std::vector<std::string> stored_estimators(const std::vector<StoredRun>& runs) {
   return names;
 }
 
-std::vector<TuningRun> tuning_runs(const std::vector<StoredRun>& runs, const std::string& estimator) {
+std::vector<TuningRun> tuning_runs(const std::vector<StoredRun>& runs, const std::string& estimator,
+                                   const std::string& db) {
   std::vector<std::string> variants;
   for (const std::string& n : stored_estimators(runs))
     if (selects_estimator(estimator, n)) variants.push_back(n);
@@ -35,7 +36,7 @@ std::vector<TuningRun> tuning_runs(const std::vector<StoredRun>& runs, const std
     }
     for (const StoredScore& s : r.estimators)
       if (selects_estimator(estimator, s.estimator))
-        out.push_back({r.run_key, r.fault_case, s.estimator, false, score_from_json(s.score_json)});
+        out.push_back({r.run_key, r.fault_case, s.estimator, false, stored_score(db, r, s)});
   }
   return out;
 }
@@ -67,7 +68,7 @@ std::vector<EstimatorTuning> tune_store(const ResultsStore& store, const TuneReq
   }
   std::vector<EstimatorTuning> out;
   for (const std::string& name : requested) {
-    const std::vector<TuningRun> selected = tuning_runs(runs, name);
+    const std::vector<TuningRun> selected = tuning_runs(runs, name, store.path());
     if (!has_health_scores(selected)) {
       const std::string why = "estimator '" + name + "' stored no health score in " + store.path() +
                               " (its sensor statuses carry no score): there is nothing to sweep";

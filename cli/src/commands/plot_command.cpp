@@ -90,7 +90,7 @@ int plot_history(const HistoryOptions& o) {
     for (const StoredScore& s : run->estimators)
       if (!chosen && (o.estimator.empty() || s.estimator == o.estimator)) chosen = &s;
     if (chosen) {
-      const RunScore score = score_from_json(chosen->score_json);
+      const RunScore score = stored_score(o.db, *run, *chosen);
       if (std::isfinite(score.t_onset_s))
         args.insert(args.end(), {"--onset", fmt::format("{}", score.t_onset_s), "--t-max", fmt::format("{}", score.t_max_s)});
       if (o.estimator.empty()) args.insert(args.end(), {"--estimator", chosen->estimator});

@@ -27,8 +27,9 @@ struct TuneRequest {
 std::vector<std::string> stored_estimators(const std::vector<StoredRun>& runs);
 
 // The runs of `estimator`: a name without brackets selects all its variants; a failed run counts
-// once per variant.
-std::vector<TuningRun> tuning_runs(const std::vector<StoredRun>& runs, const std::string& estimator);
+// once per variant. `db` names the database in the message of a malformed score (StoreError).
+std::vector<TuningRun> tuning_runs(const std::vector<StoredRun>& runs, const std::string& estimator,
+                                   const std::string& db);
 
 // One EstimatorTuning per estimator requested (all: each that stored a health score). Throws
 // TuneError with the message the command prints; `notes` receives what was skipped.
