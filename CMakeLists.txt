@@ -11,10 +11,20 @@ endif()
 
 option(FDI_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FDI_BUILD_BENCH "Build the Google Benchmark harness" ON)
+# The libFuzzer targets of tests/fuzz/ (`make fuzz`): clang only, every room built with ASan +
+# UBSan and the fuzzer's coverage; this tree holds the rooms and the fuzzers, not the tests.
+option(FDI_FUZZ "Build the libFuzzer targets (tests/fuzz/) instead of the tests" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FDI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FDI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FDI_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14 (make fuzz does)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -34,6 +44,10 @@ add_subdirectory(models)
 add_subdirectory(estimators)
 add_subdirectory(analysis)
 add_subdirectory(campaign)
+if(FDI_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(cli)
 
 enable_testing()

@@ -13,7 +13,7 @@ endif
 FDIBENCH = $(BUILD_DIR)/cli/fdibench
 OUT ?= out
 
-.PHONY: deps configure build run test soak bench clean
+.PHONY: deps configure build run test soak fuzz fuzz-build bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -51,8 +51,26 @@ SOAK_SEED ?= 1
 soak: build
 	@bash tests/soak/soak.sh $(FDIBENCH) --kills 20 --samples 1000 --seed $(SOAK_SEED)
 
+# libFuzzer (tests/fuzz/): every file type's loader, the recorded CSV, the units and the results
+# database, built with clang + ASan + UBSan in build-fuzz (clang-14 and libfuzzer-14-dev are
+# installed here, not by the quick start). Each target runs FUZZ_RUNS executions (or FUZZ_SECONDS
+# when set, whichever comes first; FUZZ_SEED fixes the mutations, as CI does); tests/fuzz/run.sh
+# prints executions and findings per target and keeps the grown corpora in build-fuzz/fuzz-work/.
+FUZZ_RUNS ?= 1000000
+FUZZ_SECONDS ?= 0
+FUZZ_SEED ?=
+FUZZ_BUILD_DIR ?= build-fuzz
+fuzz-build:
+	@bash scripts/install-deps.sh fuzz
+	@[ -f $(FUZZ_BUILD_DIR)/build.ninja ] || cmake -S . -B $(FUZZ_BUILD_DIR) -G Ninja -DFDI_FUZZ=ON \
+	  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFDI_BUILD_BENCH=OFF > /dev/null
+	@cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS)
+
+fuzz: fuzz-build
+	@bash tests/fuzz/run.sh $(FUZZ_BUILD_DIR) --runs $(FUZZ_RUNS) --seconds $(FUZZ_SECONDS) $(if $(FUZZ_SEED),--seed $(FUZZ_SEED))
+
 bench: build
 	$(BUILD_DIR)/bench/fdibench_bench
 
 clean:
-	rm -rf build build-sanitize
+	rm -rf build build-sanitize build-fuzz

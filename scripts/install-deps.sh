@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages fdibench needs, and only those that are missing.
 # Idempotent and silent when nothing is missing; `make run` and `make test` call it first.
+#
+#   scripts/install-deps.sh [fuzz]
+#
+# With `fuzz` (make fuzz), also clang and libFuzzer: the fuzz targets' compiler, which nothing else
+# needs.
 set -euo pipefail
 
 # What the code uses, Boost (header-only: Boost.Random's Sobol' generator is a test oracle) and
@@ -13,6 +18,11 @@ packages=(
   libsqlite3-dev libtbb-dev libboost-dev
   python3 python3-matplotlib
 )
+case "${1:-}" in
+  "") ;;
+  fuzz) packages+=(clang-14 libfuzzer-14-dev) ;;
+  *) echo "install-deps: unknown component '$1' (expected: fuzz, or nothing)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

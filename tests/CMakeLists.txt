@@ -84,6 +84,16 @@ set_tests_properties(architecture.arrows_fail_on_an_upward_include PROPERTIES WI
 add_test(NAME soak.short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.sh $<TARGET_FILE:fdibench> --kills 5)
 set_tests_properties(soak.short PROPERTIES FAIL_REGULAR_EXPRESSION "FAILED")
 
+# tests/fuzz/run.sh (make fuzz; the fuzz targets build in their own clang tree): its help and its
+# refusals here, the fuzzing itself in `make fuzz` and CI.
+add_test(NAME fuzz.run_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh --help)
+set_tests_properties(fuzz.run_help PROPERTIES PASS_REGULAR_EXPRESSION "tests/fuzz/run.sh BUILD \\[--runs N\\]")
+add_test(NAME fuzz.run_refuses_a_tree_without_targets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(fuzz.run_refuses_a_tree_without_targets PROPERTIES PASS_REGULAR_EXPRESSION
+  "run.sh: no fuzz targets in .* \\(build them with make fuzz\\)")
+add_test(NAME fuzz.run_refuses_a_bad_count COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_BINARY_DIR} --runs 1e6)
+set_tests_properties(fuzz.run_refuses_a_bad_count PROPERTIES PASS_REGULAR_EXPRESSION "run.sh: '1e6' is not a whole number")
+
 # bench/compare.sh, the two-commit speed comparison: its summary on a fixture whose medians and
 # per-pair ratios are worked out by hand (A 100, 110, 90 against B 50, 60, 48: medians 100 and
 # 50, ratio 0.5; per pair 0.5, 0.5455, 0.5333), its refusals, and its help.
