@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cstdio>
 #include <thread>
 
 #include <fmt/format.h>
@@ -277,6 +278,35 @@ TEST_F(CampaignCli, ReplayRerunsARunExactly) {
   r = run({"replay", db, "cruise/mc999/runaway", "--out", a.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no run 'cruise/mc999/runaway' in this campaign"), std::string::npos) << r.err;
+}
+
+// validate estimates the cost by flying one sample 4 s and 8 s: on these 10 s cruises the
+// database it announces is within a factor of 2 of the one the run writes (the sizes, not the
+// times, are checked here: a time on a shared machine is not a result).
+TEST_F(CampaignCli, ValidateEstimatesTheCostAndTheDatabase) {
+  const CliResult v = run({"validate", campaign_});
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find(campaign_ + ": valid. 1 flights x 60 samples = 60 flight samples; 2 fault cases; 120 runs; "),
+            std::string::npos)
+      << v.out;
+  EXPECT_NE(v.out.find("estimate (one sample of each flight flown 4 s and 8 s now, extrapolated;"), std::string::npos);
+  EXPECT_NE(v.out.find(fmt::format(" on {} cores\n", std::thread::hardware_concurrency())), std::string::npos) << v.out;
+  const auto at = v.out.find("  database   ");
+  ASSERT_NE(at, std::string::npos) << v.out;
+  double size = 0.0;
+  char unit[8] = {};
+  ASSERT_EQ(std::sscanf(v.out.c_str() + at, "  database   %lf %7s", &size, unit), 2) << v.out;
+  const double estimated = size * (std::string(unit) == "kB" ? 1e3 : std::string(unit) == "MB" ? 1e6 : 1e9);
+
+  const std::string db = (dir_ / "r.db").string();
+  ASSERT_EQ(run({"run", campaign_, "--db", db, "--quiet"}).exit_code, 0);
+  const double stored = static_cast<double>(fs::file_size(db));
+  EXPECT_GT(estimated, 0.5 * stored) << "estimated " << estimated << " bytes, stored " << stored;
+  EXPECT_LT(estimated, 2.0 * stored) << "estimated " << estimated << " bytes, stored " << stored;
+
+  const CliResult counts_only = run({"validate", campaign_, "--no-estimate"});
+  EXPECT_EQ(counts_only.exit_code, 0);
+  EXPECT_EQ(counts_only.out.find("estimate"), std::string::npos) << counts_only.out;
 }
 
 TEST_F(CampaignCli, ForceNeverDeletesWhatIsNotAResultsDatabase) {

@@ -10,8 +10,10 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "fdi/analysis/table_writers.hpp"
+#include "fdi/runner/campaign_estimate.hpp"
 #include "fdi/runner/campaign_runner.hpp"
 #include "commands.hpp"
 #include "fdi/runner/loaded_campaign.hpp"
@@ -181,16 +183,31 @@ Command add_run_command(CLI::App& app) {
 }
 
 Command add_validate_command(CLI::App& app) {
-  auto file = std::make_shared<std::string>();
+  struct Opt {
+    std::string file;
+    bool no_estimate = false;
+  };
+  auto o = std::make_shared<Opt>();
   CLI::App* sub = app.add_subcommand("validate", "Check a campaign file and every file it names, without running anything");
-  sub->add_option("campaign", *file, "Campaign file")->required()->check(CLI::ExistingFile);
-  return [file]() -> int {
-    const LoadedCampaign c = load_campaign(*file);
+  sub->add_option("campaign", o->file, "Campaign file")->required()->check(CLI::ExistingFile);
+  sub->add_flag("--no-estimate", o->no_estimate, "Check and count only: do not fly the probes that estimate the cost");
+  sub->footer(
+      "After the checks, validate estimates what the campaign will cost on this machine: it flies one\n"
+      "sample of each flight for 4 s and 8 s (a recorded flight whole), extrapolates its CPU time and\n"
+      "stored bytes to the flight's duration and the campaign's samples, and prints the CPU time, the\n"
+      "wall time on this machine's cores and the database's size, with a warning when the wall time is\n"
+      "over an hour or the database over a gigabyte.");
+  return [o]() -> int {
+    const LoadedCampaign c = load_campaign(o->file);
     const RunTable t = build_run_table(c.spec);
     std::cout << fmt::format("{}: valid. {} flights x {} samples = {} flight samples; {} fault cases; {} runs; "
                              "{} estimators; hash {}\n",
-                             *file, c.spec.flights.size(), c.spec.samples_per_flight(), t.samples.size(),
+                             o->file, c.spec.flights.size(), c.spec.samples_per_flight(), t.samples.size(),
                              c.fault_cases.size(), t.runs.size(), c.estimators.size(), campaign_hash(c.resolved_text));
+    if (!o->no_estimate) {
+      const CampaignEstimate e = estimate_campaign(c, t, static_cast<int>(std::thread::hardware_concurrency()));
+      std::cout << estimate_text(e);
+    }
     return kExitOk;
   };
 }
