@@ -130,8 +130,9 @@ void RunScorer::score_estimate(double t, const ChannelEstimate& estimate, const 
     channel_seen_[c] = true;
     channel_order_[channels_seen_++] = c;
   }
+  if (!estimate.valid) return;  // no estimate at this step
   const double error = estimate.value - truth[c];
-  if (!std::isfinite(error)) return;  // no estimate or no truth at this step
+  if (!std::isfinite(error)) return;  // no truth at this step
   error_whole_[c].add(error);
   if (t >= context_.t_onset_s) error_after_onset_[c].add(error);  // never true when fault-free
 }

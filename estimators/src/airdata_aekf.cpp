@@ -371,8 +371,7 @@ void AirdataAekf::write_outputs() {
   const bool virt[7] = {alpha_out, ps_v || pt_v, ps_v || pt_v, ps_v || pt_v || tt_v, ps_v, pt_v, tt_v};
   for (int k = 0; k < 7; ++k) {
     ChannelEstimate& e = out_.estimates[k];
-    e.value = obs[k].value;
-    e.variance = kalman_.variance(obs[k].H);
+    e.publish(obs[k].value, kalman_.variance(obs[k].H));
     e.virtual_sensor = virt[k];
   }
   out_.skipped_measurements = skipped_;

@@ -120,8 +120,7 @@ void write_kinematic_estimates(EstimatorOutput& out, const KinematicState& x, co
   for (int s = 0; s < kKinematicStates; ++s) {
     ChannelEstimate& e = out.estimates[s];
     e.channel = kKinematicStateChannel[s];
-    e.value = x[s];
-    e.variance = P(s, s);
+    e.publish(x[s], P(s, s));
     e.virtual_sensor = virtual_sensor[s];
   }
   out.skipped_measurements = skipped;

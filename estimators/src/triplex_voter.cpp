@@ -159,8 +159,8 @@ void TriplexVoter::vote(ChannelVote& c, const MeasurementFrame& frame, SensorSta
     s.used = admitted[i];
   }
   const int n_used = count(admitted);
-  estimate.value = median_of_admitted(x, admitted);
-  estimate.variance = sensor_variance > 0.0 ? median_variance_factor(n_used) * sensor_variance : kNaN;
+  estimate.publish(median_of_admitted(x, admitted),
+                   sensor_variance > 0.0 ? median_variance_factor(n_used) * sensor_variance : kNaN);
   estimate.virtual_sensor = false;
 }
 

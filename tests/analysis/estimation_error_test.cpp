@@ -41,10 +41,12 @@ TEST(RunScorerEstimation, RmsAndMaxOverTheRunAndAfterOnsetMatchTheErrors) {
     EstimatorOutput out;
     out.t = t;
     out.estimate_count = 3;
-    out.estimates[0] = {Channel::alpha, tv[static_cast<int>(Channel::alpha)] + e_alpha, 1e-6, false};
-    out.estimates[1] = {Channel::vtas, tv[static_cast<int>(Channel::vtas)] + e_v, 0.25, false};
-    out.estimates[2] = {Channel::beta, 0.0, 1e-6, false};  // no truth for beta: not scored
-    if (k % 10 == 3) out.estimates[1].value = kNaN;         // an estimate missing at a step
+    out.estimates[0].channel = Channel::alpha;
+    out.estimates[0].publish(tv[static_cast<int>(Channel::alpha)] + e_alpha, 1e-6);
+    out.estimates[1].channel = Channel::vtas;
+    out.estimates[1].publish(k % 10 == 3 ? kNaN : tv[static_cast<int>(Channel::vtas)] + e_v, 0.25);  // missing at a step
+    out.estimates[2].channel = Channel::beta;
+    out.estimates[2].publish(0.0, 1e-6);  // no truth for beta: not scored
     scorer.step(out, tv);
     alpha_all.add(e_alpha);
     if (t >= onset) alpha_after.add(e_alpha);
@@ -80,7 +82,8 @@ TEST(RunScorerEstimation, ConstantErrorHasThatRmsAndMax) {
     EstimatorOutput out;
     out.t = script_time(k);
     out.estimate_count = 1;
-    out.estimates[0] = {Channel::alpha, k % 2 ? 0.1 + 0.25 : 0.1 - 0.25, 0.0, false};  // |e| = 0.25
+    out.estimates[0].channel = Channel::alpha;
+    out.estimates[0].publish(k % 2 ? 0.1 + 0.25 : 0.1 - 0.25, 0.0);  // |e| = 0.25
     scorer.step(out, tv);
   }
   const RunScore r = scorer.finish();
@@ -107,8 +110,10 @@ TEST(RunScorer, StepDoesNotAllocate) {
       out.sensors[i].fault = k > 500;
     }
     out.estimate_count = 2;
-    out.estimates[0] = {Channel::alpha, 0.01 * rng.normal(), 0.0, false};
-    out.estimates[1] = {Channel::vtas, 200.0 + rng.normal(), 0.0, false};
+    out.estimates[0].channel = Channel::alpha;
+    out.estimates[0].publish(0.01 * rng.normal(), 0.0);
+    out.estimates[1].channel = Channel::vtas;
+    out.estimates[1].publish(200.0 + rng.normal(), 0.0);
   }
   ChannelValues tv = test::no_truth();
   tv[static_cast<int>(Channel::alpha)] = 0.0;

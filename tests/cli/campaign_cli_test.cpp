@@ -357,6 +357,39 @@ TEST_F(CampaignCli, FailedRunsComeFirstAndExitThree) {
   EXPECT_EQ(report.out.substr(0, head.size()), head);
 }
 
+// A simulation that diverges in flight (issue 20 §6: the RCAM in a steady 7 deg descent from
+// -1000 ft leaves the atmosphere model's -1000 m) fails its own run, with the time and the reason;
+// the campaign flies and stores its other run.
+TEST_F(CampaignCli, ADivergedSimulationFailsItsRunNotTheCampaign) {
+  std::ofstream(dir_ / "dive.yaml") << "aircraft: " << fdi::test::source_path("scenarios/aircraft/rcam.yaml") << "\n"
+                                    << "initial: {altitude_ft: 3000, tas_mps: 80, gamma_deg: -7, heading_deg: 0, trim: level}\n"
+                                    << "duration_s: 90\nrate_hz: 100\n";
+  std::ofstream(dir_ / "voter.yaml") << "estimators:\n  - {type: triplex_voter, name: voter}\n";
+  const std::string c = (dir_ / "dive-campaign.yaml").string();
+  std::ofstream(c) << "seed: 3\nflights: [{name: dive, file: dive.yaml}]\n"
+                   << "sensors: " << fdi::test::source_path("scenarios/sensors/default.yaml") << "\n"
+                   << "estimators: voter.yaml\n"
+                   << "dispersions:\n  parametric:\n    points: [{altitude_ft: 3000}, {altitude_ft: -1000}]\n"
+                   << "fault_cases: [{name: fault-free}]\n";
+  const std::string db = (dir_ / "dive.db").string();
+  const CliResult r = run({"run", c, "--db", db, "--quiet"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const fdi::ResultsStore store(db, fdi::ResultsStore::Mode::read);
+  const auto ok = store.run("dive/p000/fault-free");
+  const auto failed = store.run("dive/p001/fault-free");
+  ASSERT_TRUE(ok && failed) << "both runs are stored";
+  EXPECT_TRUE(ok->ok) << ok->error;
+  EXPECT_EQ(ok->estimators.size(), 1u);
+  ASSERT_FALSE(failed->ok);
+  double t = 0.0;
+  ASSERT_EQ(std::sscanf(failed->error.c_str(), "simulation failed at t = %lf s: ", &t), 1) << failed->error;
+  EXPECT_NE(failed->error.find(": altitude outside the atmosphere model (-1000 to 20000 m)"), std::string::npos);
+  // The steady descent reaches -1000 m after (1000 - 304.8) m / (80 sin 7 deg) = 71.3 s; the
+  // flight, not held on its path, drifts from it: within 10 %.
+  const double steady = (1000.0 - 304.8) / (80.0 * std::sin(7.0 * M_PI / 180.0));
+  EXPECT_NEAR(t, steady, 0.1 * steady);
+}
+
 TEST_F(CampaignCli, AFullDiskStopsWithItsCauseAndResumeCompletes) {
   // The disk fills as a file-size limit (ulimit -f, in /bin/sh's 512-byte blocks): the portable
   // way to fill it in a test without mounting a small file system (which needs privileges). 3.3 MB

@@ -61,7 +61,7 @@ void EstimateCsvWriter::write(double t, const std::vector<const EstimatorOutput*
     for (std::size_t k = 0; k < channel_count(air_data_channels_); ++k) {
       const CsvChannel& ch = kChannels[k];
       const ChannelEstimate* e = o->estimate(ch.channel);
-      fmt::format_to(out, ",{}", e ? e->value : kNaN);
+      fmt::format_to(out, ",{}", e && e->valid ? e->value : kNaN);
       const SensorStatus* s[kAdiruCount];
       for (int i = 0; i < kAdiruCount; ++i) s[i] = o->status(signal_index(ch.channel, i));
       for (int i = 0; i < kAdiruCount; ++i) fmt::format_to(out, ",{}", s[i] ? s[i]->score : kNaN);

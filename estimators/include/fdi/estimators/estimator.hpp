@@ -4,6 +4,7 @@
 // EKF2's aid-source status: scoring and tuning read only this record, never the filter's internals
 // (docs/design-notes.md: "Estimators see frames only", "A status record per sensor").
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string_view>
 
@@ -30,10 +31,23 @@ struct ChannelEstimate {
   Channel channel = Channel::alpha;
   double value = kNaN;
   double variance = kNaN;
+  // False when there is no consolidated value at this step (every source of it lost, or none
+  // finite): value and variance are then NaN, and a reader must not use them. A valid estimate
+  // has a finite value; its variance is finite and non-negative, or NaN where the estimator has
+  // none (a voter's channel without a noise budget).
+  bool valid = false;
   bool virtual_sensor = false;  // every sensor of the channel is excluded: kinematics alone
   // Every admitted sensor of the channel disagrees with the estimator's model at once: the model
   // is wrong (a manoeuvre it does not know), no sensor is flagged for it.
   bool model_failure = false;
+
+  // Publishes `v` with its variance: valid exactly when v is finite (every estimator publishes
+  // through this, so that none can hand out a NaN as a value).
+  void publish(double v, double var) {
+    valid = std::isfinite(v);
+    value = valid ? v : kNaN;
+    variance = valid && (std::isnan(var) || (std::isfinite(var) && var >= 0.0)) ? var : kNaN;
+  }
 };
 
 inline constexpr int kMaxMonitoredSensors = 12;
