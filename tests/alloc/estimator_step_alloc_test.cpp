@@ -16,14 +16,10 @@
 #include "fdi/recorded/estimate_csv.hpp"
 #include "fdi/config/estimator_file.hpp"
 #include "fdi/config/fault_file.hpp"
-#include "fdi/config/flight_file.hpp"
 #include "fdi/estimators/moving_mean.hpp"
 #include "fdi/estimators/sensor_monitor.hpp"
 #include "fdi/models/random.hpp"
-#include "fdi/models/sensors/error_budget.hpp"
-#include "fdi/models/sensors/sensor_suite.hpp"
-#include "fdi/models/simulation.hpp"
-#include "fdi/recorded/estimate_csv.hpp"
+#include "cruise_frames.hpp"
 #include "test_support.hpp"
 
 namespace fdi {
@@ -31,30 +27,10 @@ namespace estimator_step_alloc_test {
 
 using test::allocation_count;
 
-struct Recording {
-  SensorErrorBudget budget;
-  AircraftParams aircraft;
-  std::vector<MeasurementFrame> frames;
-};
-
 // 40 s of the cruise, the runaway on alpha 1 and 2 from 30 s (scenarios/faults/van-eykeren-chu-case-3.yaml).
-const Recording& recording() {
-  static const Recording rec = [] {
-    Recording r;
-    FlightSpec spec = load_flight_file(test::source_path("scenarios/flights/cruise.yaml"));
-    spec.duration_s = 40.0;
-    const PreparedFlight flight = prepare_flight(spec);
-    const SensorGeometry geometry = sensor_geometry(spec.aircraft);
-    r.budget = error_budget(SensorSuiteSpec{}, geometry, spec.rate_hz);
-    r.aircraft = spec.aircraft;
-    SensorSuite suite(SensorSuiteSpec{}, geometry, spec.rate_hz, 5,
-                      load_fault_file(test::source_path("scenarios/faults/van-eykeren-chu-case-3.yaml")));
-    simulate(flight.setup, [&](const TruthSample& s) {
-      r.frames.push_back(suite.step(s));
-      return true;
-    });
-    return r;
-  }();
+const test::CruiseFrames& recording() {
+  static const test::CruiseFrames rec =
+      test::cruise_frames(40.0, 5, load_fault_file(test::source_path("scenarios/faults/van-eykeren-chu-case-3.yaml")));
   return rec;
 }
 
@@ -77,7 +53,7 @@ TEST(Allocations, TheCounterSeesAnAllocation) {
 }
 
 TEST(Allocations, EveryEstimatorStepsWithoutAllocating) {
-  const Recording& rec = recording();
+  const test::CruiseFrames& rec = recording();
   ASSERT_GT(rec.frames.size(), 3000u);
   const auto specs = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
   std::set<std::string> covered;
@@ -122,7 +98,7 @@ TEST(Allocations, MonitorAndMovingMeanDoNotAllocate) {
 
 // The estimate CSV keeps memory flat: once its line buffer has grown, a row allocates nothing.
 TEST(Allocations, EstimateCsvRowsDoNotAllocate) {
-  const Recording& rec = recording();
+  const test::CruiseFrames& rec = recording();
   const auto specs = load_estimator_file(test::source_path("scenarios/estimators/default.yaml"));
   const auto voter_spec = std::find_if(specs.begin(), specs.end(), [](const auto& s) { return s.type == "triplex_voter"; });
   ASSERT_NE(voter_spec, specs.end());

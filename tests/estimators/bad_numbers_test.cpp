@@ -15,27 +15,18 @@
 #include <vector>
 
 #include "fdi/config/estimator_file.hpp"
-#include "fdi/config/flight_file.hpp"
 #include "fdi/estimators/airdata_aekf.hpp"
 #include "fdi/estimators/ekf_chi2.hpp"
 #include "fdi/estimators/kinematic_aekf.hpp"
 #include "fdi/estimators/wind_kinematic_aekf.hpp"
-#include "fdi/models/sensors/error_budget.hpp"
-#include "fdi/models/sensors/sensor_suite.hpp"
-#include "fdi/models/simulation.hpp"
+#include "fdi/models/sensors/sensor_suite_spec.hpp"
 #include "test_support.hpp"
+#include "cruise_frames.hpp"
 
 namespace fdi {
 namespace bad_numbers_test {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct Flight {
-  SensorErrorBudget budget;
-  AircraftParams aircraft;
-  std::vector<TruthSample> truth;
-  std::vector<MeasurementFrame> frames;
-};
 
 // One bad stretch: [from, to) s, what it does to a frame.
 struct Stretch {
@@ -76,27 +67,12 @@ const std::vector<Stretch>& stretches() {
   return s;
 }
 
-// 60 s of the cruise, fault-free, then spoilt by the stretches.
-const Flight& flight() {
-  static const Flight rec = [] {
-    Flight r;
-    FlightSpec spec = load_flight_file(test::source_path("scenarios/flights/cruise.yaml"));
-    spec.duration_s = 60.0;
-    const PreparedFlight prepared = prepare_flight(spec);
-    const SensorGeometry geometry = sensor_geometry(spec.aircraft);
-    r.budget = error_budget(SensorSuiteSpec{}, geometry, spec.rate_hz);
-    r.aircraft = spec.aircraft;
-    SensorSuite suite(SensorSuiteSpec{}, geometry, spec.rate_hz, 9, FaultCase{});
-    simulate(prepared.setup, [&](const TruthSample& s) {
-      MeasurementFrame f = suite.step(s);
-      for (const Stretch& b : stretches())
-        if (f.t >= b.from_s && f.t < b.to_s) b.spoil(f);
-      r.truth.push_back(s);
-      r.frames.push_back(f);
-      return true;
-    });
-    return r;
-  }();
+// 60 s of the cruise, fault-free, spoilt by the stretches.
+const test::CruiseFrames& flight() {
+  static const test::CruiseFrames rec = test::cruise_frames(60.0, 9, FaultCase{}, [](MeasurementFrame& f) {
+    for (const Stretch& b : stretches())
+      if (f.t >= b.from_s && f.t < b.to_s) b.spoil(f);
+  });
   return rec;
 }
 
@@ -118,7 +94,7 @@ std::string symmetric_positive_definite(const Eigen::MatrixXd& P) {
 }
 
 TEST(BadNumbersInFlight, EveryEstimatorKeepsItsCovarianceAndPublishesNoNaNAsValid) {
-  const Flight& f = flight();
+  const test::CruiseFrames& f = flight();
   ASSERT_GT(f.frames.size(), 5000u);
   for (const EstimatorSpec& spec : load_estimator_file(test::source_path("scenarios/estimators/default.yaml"))) {
     SCOPED_TRACE(spec.name + " (" + spec.type + ")");
