@@ -21,10 +21,10 @@ double at_duration(double t1, double v1, double t2, double v2, double duration) 
 }
 
 double stored_bytes(const StoredRun& r) {
-  // Each key is stored in its table and again in its primary-key index; a score row's numbers
-  // (detected ... dtp) are about 48 bytes.
+  // Each key is stored in its table and again in its primary-key index (runs, timing, scores); a
+  // timing row's number is 8 bytes, a score row's (detected ... dtp) about 48.
   double b = 2.0 * r.run_key.size() + r.flight.size() + r.sample.size() + r.fault_case.size() +
-             r.parameters_json.size() + r.error.size() + 2.0 * r.run_key.size() + 8.0;  // + timing row
+             r.parameters_json.size() + r.error.size() + (2.0 * r.run_key.size() + 8.0);
   for (const StoredScore& s : r.estimators) b += 2.0 * (r.run_key.size() + s.estimator.size()) + 48.0 + s.score_json.size();
   return b;
 }
@@ -39,10 +39,16 @@ std::vector<int> runs_of_sample(const RunTable& table, int sample) {
   return out;
 }
 
-// Flies sample `sample` of `c` cut to `length_s` (nothing cut when the flight is recorded):
-// its CPU time, its records' bytes, and the first run's history bytes.
-void fly_probe(LoadedCampaign& c, const RunTable& table, int sample, const std::vector<int>& runs, double length_s,
-               double& cpu_s, double& bytes, double& history, std::string& failure) {
+// What one probe measured: the sample's CPU time, its records' bytes, the first run's history
+// bytes, and why a run failed (empty when none did).
+struct ProbeMeasurement {
+  double cpu_s = 0.0, bytes = 0.0, history = 0.0;
+  std::string failure;
+};
+
+// Flies sample `sample` of `c` cut to `length_s` (nothing cut when the flight is recorded).
+ProbeMeasurement fly_probe(LoadedCampaign& c, const RunTable& table, int sample, const std::vector<int>& runs,
+                           double length_s) {
   const int f = table.samples.flight(static_cast<std::size_t>(sample));
   const double duration = c.flights[f].duration_s;
   if (!c.flights[f].recorded) c.flights[f].duration_s = length_s;
@@ -50,13 +56,14 @@ void fly_probe(LoadedCampaign& c, const RunTable& table, int sample, const std::
   const std::vector<StoredRun> records = run_flight_sample(
       c, table, sample, runs, [&](const RunEntry& e) { return e.sample == first.sample && e.fault_case == first.fault_case; });
   c.flights[f].duration_s = duration;
-  cpu_s = bytes = history = 0.0;
+  ProbeMeasurement m;
   for (const StoredRun& r : records) {
-    cpu_s += r.cpu_s;
-    bytes += stored_bytes(r);
-    history += r.history_csv.size();
-    if (!r.ok && failure.empty()) failure = r.error;
+    m.cpu_s += r.cpu_s;
+    m.bytes += stored_bytes(r);
+    m.history += static_cast<double>(r.history_csv.size());
+    if (!r.ok && m.failure.empty()) m.failure = r.error;
   }
+  return m;
 }
 
 }  // namespace
@@ -84,36 +91,47 @@ CampaignEstimate extrapolate(const std::vector<FlightProbe>& probes, int cores) 
   return e;
 }
 
-CampaignEstimate estimate_campaign(const LoadedCampaign& campaign, const RunTable& table, int cores) {
-  LoadedCampaign c = campaign;  // the probes shorten its flights
+namespace {
+
+// Per flight: its samples, runs and kept histories in the table, and its first sample (-1: none).
+std::vector<FlightProbe> flight_counts(const LoadedCampaign& c, const RunTable& table, std::vector<int>& first_sample) {
   std::vector<FlightProbe> probes(c.spec.flights.size());
-  std::vector<int> first_sample(probes.size(), -1);
+  first_sample.assign(probes.size(), -1);
   for (std::size_t i = 0; i < table.samples.size(); ++i) {
-    FlightProbe& p = probes[table.samples.flight(i)];
-    if (p.samples++ == 0) first_sample[table.samples.flight(i)] = static_cast<int>(i);
+    const int f = table.samples.flight(i);
+    if (probes[f].samples++ == 0) first_sample[f] = static_cast<int>(i);
   }
   for (const RunEntry& r : table.runs) ++probes[table.samples.flight(r.sample)].runs;
   // A kept history's run key starts with its flight's name ("cruise/p007/case-3").
   for (const std::string& key : history_run_keys(c.spec))
     for (std::size_t f = 0; f < probes.size(); ++f)
       if (key.rfind(c.spec.flights[f].name + "/", 0) == 0) ++probes[f].histories;
+  for (std::size_t f = 0; f < probes.size(); ++f) {
+    probes[f].flight = c.spec.flights[f].name;
+    probes[f].duration_s = c.flights[f].duration_s;
+  }
+  return probes;
+}
 
+}  // namespace
+
+CampaignEstimate estimate_campaign(const LoadedCampaign& campaign, const RunTable& table, int cores) {
+  LoadedCampaign c = campaign;  // the probes shorten its flights
+  std::vector<int> first_sample;
+  std::vector<FlightProbe> probes = flight_counts(c, table, first_sample);
   for (std::size_t f = 0; f < probes.size(); ++f) {
     FlightProbe& p = probes[f];
-    p.flight = c.spec.flights[f].name;
-    p.duration_s = c.flights[f].duration_s;
     if (first_sample[f] < 0) continue;  // no sample of this flight
     const std::vector<int> runs = runs_of_sample(table, first_sample[f]);
     p.probe_runs = runs.size();
     const bool whole = c.flights[f].recorded != nullptr || p.duration_s <= kProbeLong_s;
     p.t1_s = whole ? p.duration_s : kProbeShort_s;
     p.t2_s = whole ? p.duration_s : kProbeLong_s;
-    fly_probe(c, table, first_sample[f], runs, p.t1_s, p.cpu1_s, p.bytes1, p.history1, p.failure);
-    if (whole) {
-      p.cpu2_s = p.cpu1_s, p.bytes2 = p.bytes1, p.history2 = p.history1;
-    } else {
-      fly_probe(c, table, first_sample[f], runs, p.t2_s, p.cpu2_s, p.bytes2, p.history2, p.failure);
-    }
+    const ProbeMeasurement short_probe = fly_probe(c, table, first_sample[f], runs, p.t1_s);
+    const ProbeMeasurement long_probe = whole ? short_probe : fly_probe(c, table, first_sample[f], runs, p.t2_s);
+    p.cpu1_s = short_probe.cpu_s, p.bytes1 = short_probe.bytes, p.history1 = short_probe.history;
+    p.cpu2_s = long_probe.cpu_s, p.bytes2 = long_probe.bytes, p.history2 = long_probe.history;
+    p.failure = short_probe.failure.empty() ? long_probe.failure : short_probe.failure;
   }
   return extrapolate(probes, cores);
 }
