@@ -54,6 +54,23 @@ TEST_F(Cli, VersionIsPrinted) {
   EXPECT_EQ(r.out, "fdibench 0.1.0\n");
 }
 
+TEST_F(Cli, AMisspeltSubcommandGetsTheNearestOne) {
+  const CliResult r = run({"simulat", "flight.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: unknown subcommand 'simulat'; did you mean 'simulate'? (fdibench --help lists them)\n");
+}
+
+// A command's help ends with its own notes, not with the program's examples.
+TEST_F(Cli, ACommandsHelpIsItsOwn) {
+  const CliResult list = run({"list", "--help"});
+  EXPECT_EQ(list.exit_code, 0);
+  EXPECT_EQ(list.out.find("Examples:"), std::string::npos) << list.out;
+  const CliResult validate = run({"validate", "--help"});
+  EXPECT_NE(validate.out.find("After the checks, validate estimates"), std::string::npos) << validate.out;
+  EXPECT_EQ(validate.out.find("Examples:"), std::string::npos) << validate.out;
+  EXPECT_NE(run({"--help"}).out.find("Examples:"), std::string::npos);
+}
+
 TEST_F(Cli, NoSubcommandIsAUsageError) {
   const CliResult r = run({});
   EXPECT_EQ(r.exit_code, 2);
