@@ -23,14 +23,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Made once, removed when the fuzzer exits (a crash leaves it, with its input beside the
+// finding). Never destroyed before that: the exit handler still reads it.
 const fs::path& work_dir() {
-  static const fs::path dir = [] {
-    std::string base = fs::is_directory("/dev/shm") ? "/dev/shm" : fs::temp_directory_path().string();
+  static const fs::path* dir = [] {
+    const std::string base = fs::is_directory("/dev/shm") ? "/dev/shm" : fs::temp_directory_path().string();
     std::string pattern = base + "/fdibench-fuzz-db-XXXXXX";
     if (!mkdtemp(pattern.data())) std::abort();
-    return fs::path(pattern);
+    auto* p = new fs::path(pattern);
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(work_dir(), ec);
+    });
+    return p;
   }();
-  return dir;
+  return *dir;
 }
 
 void remove_database(const fs::path& p) {
