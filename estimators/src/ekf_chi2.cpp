@@ -85,7 +85,7 @@ const EstimatorOutput& EkfChi2::step(const MeasurementFrame& frame) {
     if (!in.present || (params_.exclude_flagged && monitor_[i].faulty())) continue;
     out_.sensors[i].used = filter_.update_slot(i, in.r);
   }
-  filter_.write_estimates(out_, virtual_states(monitor_, params_.exclude_flagged));
+  filter_.write_estimates(out_, virtual_states(monitor_, params_.exclude_flagged, filter_, frame));
   return out_;
 }
 

@@ -126,18 +126,6 @@ void write_kinematic_estimates(EstimatorOutput& out, const KinematicState& x, co
   out.skipped_measurements = skipped;
 }
 
-std::array<bool, kKinematicStates> virtual_states(const std::array<SensorMonitor, kKinematicSlots>& monitors,
-                                                  bool exclude_flagged) {
-  std::array<bool, kKinematicStates> out{};
-  for (int state = 0; state < kKinematicStates; ++state) {
-    const SlotRange range = KinematicSlots::slots_of_state(state);
-    bool all_out = exclude_flagged;
-    for (int i = range.first; i < range.first + range.count; ++i) all_out = all_out && monitors[i].faulty();
-    out[state] = all_out;
-  }
-  return out;
-}
-
 KinematicState kinematic_state_from(const MeasurementFrame& first, double min_airspeed_mps) {
   KinematicState x0;
   const double fallback[kKinematicStates] = {100.0, 0.0, 0.0, 0.0, 0.0};  // no valid value at all

@@ -2,7 +2,8 @@
 // carry NaN and infinite values marked valid, a total dropout of a channel, a sensor stuck at its
 // range limit, a whole bus lost for a second and a NaN body rate. At every step its covariance
 // stays symmetric positive definite, it never publishes a non-finite consolidated value as a
-// valid one, it counts what it refused; after the last bad stretch it is back on the truth.
+// valid one, and with every vane lost it says alpha is its model's alone, or that it has none; it
+// counts what it refused; after the last bad stretch it is back on the truth.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -100,7 +101,7 @@ TEST(BadNumbersInFlight, EveryEstimatorKeepsItsCovarianceAndPublishesNoNaNAsVali
     SCOPED_TRACE(spec.name + " (" + spec.type + ")");
     const auto est = build_estimator(spec, {f.budget, f.aircraft});
     est->reset(f.frames[0]);
-    int bad_p = 0, bad_estimates = 0, coasted = 0, lost = 0;
+    int bad_p = 0, bad_estimates = 0, coasted = 0, lost = 0, unsaid = 0;
     std::string first_bad_p, first_bad_estimate;
     const EstimatorOutput* out = nullptr;
     for (std::size_t k = 1; k < f.frames.size(); ++k) {
@@ -110,9 +111,12 @@ TEST(BadNumbersInFlight, EveryEstimatorKeepsItsCovarianceAndPublishesNoNaNAsVali
         if (!why.empty() && bad_p++ == 0) first_bad_p = "t = " + std::to_string(f.frames[k].t) + ": " + why;
       }
       // In the total loss of the vanes (18-20 s) and of the bus (30-31 s) an estimator either
-      // coasts on a valid value or says it has none: counted, and checked below.
+      // coasts on its model and says so (valid, virtual_sensor), or says it has no value.
       const double t = f.frames[k].t;
-      if ((t >= 18.0 && t < 20.0) || (t >= 30.0 && t < 31.0)) ++(out->estimate(Channel::alpha)->valid ? coasted : lost);
+      if ((t >= 18.0 && t < 20.0) || (t >= 30.0 && t < 31.0)) {
+        const ChannelEstimate* a = out->estimate(Channel::alpha);
+        ++(!a->valid ? lost : a->virtual_sensor ? coasted : unsaid);
+      }
       for (int i = 0; i < out->estimate_count; ++i) {
         const ChannelEstimate& c = out->estimates[i];
         const bool variance_ok = std::isnan(c.variance) || (std::isfinite(c.variance) && c.variance >= 0.0);
@@ -134,6 +138,7 @@ TEST(BadNumbersInFlight, EveryEstimatorKeepsItsCovarianceAndPublishesNoNaNAsVali
                                                      : std::sqrt(alpha->variance);
     EXPECT_LT(std::abs(alpha->value - f.truth.back().alpha), 5.0 * sigma)
         << "alpha " << alpha->value << ", truth " << f.truth.back().alpha << ", sigma " << sigma;
+    EXPECT_EQ(unsaid, 0) << "steps with every vane lost where alpha was published as if measured";
     EXPECT_EQ(coasted + lost, 300);
     // A voter has nothing to vote on: it must say so at every one of those steps.
     if (spec.type == "triplex_voter") EXPECT_EQ(lost, 300);

@@ -78,6 +78,19 @@ TEST(KinematicSlots, StateOfSlotInvertsSlotsOfState) {
 // A filter stand-in for ScaleFactorFdi: scripted innovations on the alpha slots only.
 struct ScriptedFilter {
   std::array<SlotInnovation, kKinematicSlots> in{};
+  // Each slot's sensor, as the filters lay them out: the sensors of each state's channel in turn.
+  std::array<KinematicSlot, kKinematicSlots> slots = [] {
+    std::array<KinematicSlot, kKinematicSlots> s{};
+    for (int state = 0; state < kKinematicStates; ++state) {
+      const SlotRange r = KinematicSlots::slots_of_state(state);
+      for (int i = 0; i < r.count; ++i) {
+        s[r.first + i].channel = kKinematicStateChannel[state];
+        s[r.first + i].sensor = i;
+      }
+    }
+    return s;
+  }();
+  const KinematicSlot& slot(int i) const { return slots[i]; }
   const SlotInnovation& innovation(int i) const { return in[i]; }
   double current_innovation(int i) const { return in[i].innovation; }
   bool update(const KinematicRow&, double, double) { return true; }

@@ -36,7 +36,7 @@ struct ChannelEstimate {
   // has a finite value; its variance is finite and non-negative, or NaN where the estimator has
   // none (a voter's channel without a noise budget).
   bool valid = false;
-  bool virtual_sensor = false;  // every sensor of the channel is excluded: kinematics alone
+  bool virtual_sensor = false;  // every sensor of the channel is excluded or lost: its model alone
   // Every admitted sensor of the channel disagrees with the estimator's model at once: the model
   // is wrong (a manoeuvre it does not know), no sensor is flagged for it.
   bool model_failure = false;

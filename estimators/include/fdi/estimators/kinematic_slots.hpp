@@ -85,10 +85,26 @@ class KinematicSlots {
 void write_kinematic_estimates(EstimatorOutput& out, const KinematicState& x, const KinematicMatrix& P,
                                const std::array<bool, kKinematicStates>& virtual_sensor, long skipped);
 
-// The states whose every sensor is excluded (flagged, when flagged sensors are excluded): they go
-// on from the kinematics alone.
+// The states whose every sensor is out: excluded (flagged, when flagged sensors are excluded), or
+// with no valid value in `frame` (lost, or not a number on the bus). They go on from the
+// kinematics alone. `filter.slot(i)` names each slot's sensor.
+template <class Filter>
 std::array<bool, kKinematicStates> virtual_states(const std::array<SensorMonitor, kKinematicSlots>& monitors,
-                                                  bool exclude_flagged);
+                                                  bool exclude_flagged, const Filter& filter,
+                                                  const MeasurementFrame& frame) {
+  std::array<bool, kKinematicStates> out{};
+  for (int state = 0; state < kKinematicStates; ++state) {
+    const SlotRange range = KinematicSlots::slots_of_state(state);
+    bool all_out = true;
+    for (int i = range.first; i < range.first + range.count; ++i) {
+      const KinematicSlot& s = filter.slot(i);
+      const bool lost = !frame.valid(s.channel, s.sensor) || !std::isfinite(frame(s.channel, s.sensor));
+      all_out = all_out && ((exclude_flagged && monitors[i].faulty()) || lost);
+    }
+    out[state] = all_out;
+  }
+  return out;
+}
 
 // The state from a frame: the mean of the valid values of each channel (fallbacks when none), V
 // at least min_airspeed_mps.

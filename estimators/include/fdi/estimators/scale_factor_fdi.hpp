@@ -49,7 +49,7 @@ class ScaleFactorFdi {
     }
     for (int state = 0; state < kKinematicStates; ++state) fuse_channel(filter, state, out);
     // A state no sensor feeds any more goes on from the kinematics alone: its variance grows with Q.
-    filter.write_estimates(out, virtual_states(monitor_, params_.exclude_flagged));
+    filter.write_estimates(out, virtual_states(monitor_, params_.exclude_flagged, filter, frame));
     for (int state = 0; state < kKinematicStates; ++state) out.estimates[state].model_failure = model_failure_[state];
   }
 
