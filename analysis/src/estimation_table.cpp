@@ -1,4 +1,5 @@
 #include "fdi/analysis/estimation_table.hpp"
+#include "json_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -159,7 +160,7 @@ std::string estimation_table_json(std::span<const EstimationRow> rows, const Est
                                     {"lambda_alpha_deg", p.lambda_alpha_rad * kRadToDeg},
                                     {"mach_bin_width", p.mach_bin_width},
                                     {"rows", list}};
-  return j.dump(2) + "\n";
+  return json_text(j);
 }
 
 }  // namespace fdi

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fdi/analysis/table_writers.hpp"
+#include "json_text.hpp"
 
 namespace fdi {
 namespace {
@@ -38,7 +39,7 @@ std::string json_table(std::span<const TableRow> rows) {
     for (const auto& [key, value] : counts.items()) row[key] = value;
     list.push_back(std::move(row));
   }
-  return list.dump(2) + "\n";
+  return json_text(list);
 }
 
 }  // namespace fdi

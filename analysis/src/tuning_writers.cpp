@@ -1,4 +1,5 @@
 #include "fdi/analysis/tuning_writers.hpp"
+#include "json_text.hpp"
 
 #include <cmath>
 
@@ -171,7 +172,7 @@ std::string tuning_json(std::span<const EstimatorTuning> tunings) {
     }
     list.push_back({{"estimator", e.estimator}, {"variants", std::move(variants)}, {"recommended", std::move(rec)}});
   }
-  return list.dump(2) + "\n";
+  return json_text(list);
 }
 
 std::string write_tuning(std::span<const EstimatorTuning> tunings, TuningFormat format) {

@@ -1,6 +1,6 @@
 // The results databases the fuzzer found (tests/fuzz/fuzz_results_db.cpp; tests/data/bad-databases/):
 // each is refused by the commands that read it with its own message, exit 1, never a crash, an
-// uncaught exception or a bare library message. One row per finding.
+// uncaught exception or a bare library message (one row per finding), or read as it should be.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -9,6 +9,8 @@
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/cli_runner.hpp"
 
@@ -33,20 +35,47 @@ const std::vector<Finding> kFindings = {
 
 void PrintTo(const Finding& f, std::ostream* os) { *os << f.file; }
 
+// A copy of tests/data/bad-databases/FILE in a folder of its own (a reader may leave -wal/-shm
+// files beside it, never in the source tree), removed at the end of the test.
+class DatabaseCopy {
+ public:
+  explicit DatabaseCopy(const std::string& file)
+      : dir_(fs::temp_directory_path() / ("fdibench-bad-db-" + std::to_string(::getpid()) + "-" + file)) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::copy_file(data_path("bad-databases/" + file), dir_ / file);
+    path_ = (dir_ / file).string();
+  }
+  ~DatabaseCopy() { fs::remove_all(dir_); }
+  const std::string& path() const { return path_; }
+  fs::path scratch(const std::string& name) const { return dir_ / name; }
+
+ private:
+  fs::path dir_;
+  std::string path_;
+};
+
 class BadDatabaseCli : public ::testing::TestWithParam<Finding> {};
 
 TEST_P(BadDatabaseCli, IsRefusedWithItsMessage) {
   const Finding& f = GetParam();
-  // A copy in a folder of its own: a reader may leave -wal/-shm files beside it, never in the source tree.
-  const fs::path dir = fs::temp_directory_path() / ("fdibench-bad-db-" + std::to_string(::getpid()) + "-" + f.file);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path db = dir / f.file;
-  fs::copy_file(data_path(std::string("bad-databases/") + f.file), db);
-  const CliResult r = run_fdibench({f.command, db.string()}, dir / "stderr.txt");
+  const DatabaseCopy db(f.file);
+  const CliResult r = run_fdibench({f.command, db.path()}, db.scratch("stderr.txt"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "error: " + db.string() + f.message);
-  fs::remove_all(dir);
+  EXPECT_EQ(r.err, "error: " + db.path() + f.message);
+}
+
+// A fault case whose name is not UTF-8 (byte 0x96: a Latin-1 file, or an altered database) ended
+// `report --format json` with nlohmann's bare type_error 316. Its JSON is written with U+FFFD in
+// the byte's place, and is valid JSON.
+TEST(BadDatabaseCliJson, ANameThatIsNotUtf8IsWrittenWithTheReplacementCharacter) {
+  const DatabaseCopy db("name_not_utf8.db");
+  const CliResult r = run_fdibench({"report", db.path(), "--format", "json"}, db.scratch("stderr.txt"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rows = nlohmann::json::parse(r.out);
+  std::vector<std::string> cases;
+  for (const auto& row : rows) cases.push_back(row.at("fault_case").get<std::string>());
+  EXPECT_EQ(cases, (std::vector<std::string>{"runaway", "\xEF\xBF\xBD" "ault-free", "fault-free"}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Fuzzed, BadDatabaseCli, ::testing::ValuesIn(kFindings), [](const auto& info) {

@@ -171,7 +171,7 @@ Command add_trim_command(CLI::App& app) {
     if (o->json) {
       nlohmann::json j = to_json(params, r, *o, env, configuration);
       if (o->modes) j["modes"] = modes_json(aircraft, env, r);
-      std::cout << j.dump(2) << '\n';
+      std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';  // a name not in UTF-8: U+FFFD (analysis/src/json_text.hpp says why)
     } else {
       print_text(params, r, *o, configuration);
       if (o->modes) print_modes(modes_json(aircraft, env, r));
