@@ -31,6 +31,11 @@ const std::vector<Finding> kFindings = {
      ": run cruise/mc001/runaway, estimator voter: stored score is malformed: [json.exception.out_of_range.403] key "
      "'max_healthy_score_to_deadline' not found: the database was altered or damaged (rerun the campaign, or restore "
      "the file)\n"},
+    // A stored score naming signal 65 (there are 40): was undefined behaviour in tune (a shift past
+    // the mask's 64 bits), and would have read past a table elsewhere.
+    {"signal_out_of_range.db", "tune",
+     ": run cruise/mc000/runaway, estimator voter: stored score: signal 65 is not one (0 to 39): the database was "
+     "altered or damaged (rerun the campaign, or restore the file)\n"},
 };
 
 void PrintTo(const Finding& f, std::ostream* os) { *os << f.file; }

@@ -27,6 +27,24 @@ double num(const json& j) {
   return j.get<double>();
 }
 
+// An index the readers use to address a table (a signal, a channel): one outside [0, count) would
+// read past it (found by tests/fuzz/fuzz_results_db.cpp: a stored signal 65).
+int index_in(const json& j, int count, const char* what) {
+  const int i = j.get<int>();
+  if (i < 0 || i >= count)
+    throw std::invalid_argument("stored score: " + std::string(what) + " " + std::to_string(i) + " is not one (0 to " +
+                                std::to_string(count - 1) + ")");
+  return i;
+}
+
+// A set of signals, one bit each: a bit past the last signal names none.
+SignalMask signal_set(const json& j, const char* what) {
+  const SignalMask m = j.get<SignalMask>();
+  if (kSignalCount < 64 && (m >> kSignalCount) != 0)
+    throw std::invalid_argument("stored score: " + std::string(what) + " names a signal past the last one");
+  return m;
+}
+
 json records(const std::vector<RecordPoint>& r) {
   json a = json::array();
   for (const auto& p : r) a.push_back(json::array({num(p.t), num(p.score)}));
@@ -105,7 +123,7 @@ RunScore score_from_json(const std::string& text) {
     s.outcome.false_alarm = o.at("false_alarm").get<bool>();
     s.outcome.t_false_alarm_s = num(o.at("t_false_alarm_s"));
     s.outcome.false_alarm_sensors = o.at("false_alarm_sensors").get<int>();
-    s.outcome.isolated_signals = o.at("isolated_signals").get<SignalMask>();
+    s.outcome.isolated_signals = signal_set(o.at("isolated_signals"), "isolated_signals");
     s.outcome.isolation_correct = o.at("isolation_correct").get<bool>();
     s.outcome.exact = o.at("exact").get<bool>();
     // Written since the model failure became an outcome; an older database does not know.
@@ -117,16 +135,17 @@ RunScore score_from_json(const std::string& text) {
     s.t_start_s = num(j.at("t_start_s"));
     s.t_end_s = num(j.at("t_end_s"));
     s.steps = j.at("steps").get<long>();
-    s.faulty_signals = j.at("faulty_signals").get<SignalMask>();
+    s.faulty_signals = signal_set(j.at("faulty_signals"), "faulty_signals");
     s.t_onset_s = num(j.at("t_onset_s"));
     s.t_max_s = num(j.at("t_max_s"));
     s.isolation_deadline_s = num(j.at("isolation_deadline_s"));
     s.confirm_samples = j.at("confirm_samples").get<int>();
     for (const auto& e : j.at("estimation"))
-      s.estimation.push_back({static_cast<Channel>(e.at("channel").get<int>()), errors(e.at("whole_run")), errors(e.at("after_onset"))});
+      s.estimation.push_back({static_cast<Channel>(index_in(e.at("channel"), kChannelCount, "channel")),
+                              errors(e.at("whole_run")), errors(e.at("after_onset"))});
     for (const auto& t : j.at("sensors")) {
       SensorScoreTrace tr;
-      tr.signal = t.at("signal").get<int>();
+      tr.signal = index_in(t.at("signal"), kSignalCount, "signal");
       tr.onset_s = num(t.at("onset_s"));
       tr.max_healthy_score = num(t.at("max_healthy_score"));
       tr.max_healthy_score_to_deadline = num(t.at("max_healthy_score_to_deadline"));
