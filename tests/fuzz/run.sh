@@ -4,6 +4,7 @@
 #
 #   tests/fuzz/run.sh BUILD [--runs N] [--seconds S] [--seed R] [--targets "A B"] [--jobs J] [--work DIR]
 #   tests/fuzz/run.sh BUILD --report [--runs N] [--work DIR]    (the last run's table again)
+#   tests/fuzz/run.sh BUILD --save [--targets "A B"] [--work DIR] (grown corpora into the saved ones)
 #
 # Each target runs until N executions (--runs, default 1000000) or S seconds (--seconds, default
 # no limit), whichever comes first, J targets at a time (default: the cores). With --seed, the
@@ -16,10 +17,10 @@
 # (and each ran its N executions when no --seconds cut it short), 1 otherwise.
 set -euo pipefail
 
-usage() { sed -n '5,16p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '5,17p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 1 && "$1" != -h && "$1" != --help ]] || usage
 build=$(readlink -f "$1"); shift
-runs=1000000 seconds=0 seed="" targets="" only_report=0 jobs=$(nproc) work=""
+runs=1000000 seconds=0 seed="" targets="" only_report=0 save=0 jobs=$(nproc) work=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --runs) runs=$2; shift 2 ;;
@@ -29,6 +30,7 @@ while [[ $# -gt 0 ]]; do
     --jobs) jobs=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
     --report) only_report=1; shift ;;
+    --save) save=1; shift ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage ;;
   esac
 done
@@ -125,8 +127,35 @@ report() {
   return $status
 }
 
+# --save: the grown corpus of each target, minimized with the saved one (libFuzzer -merge=1: the
+# fewest inputs that keep every feature), becomes the saved corpus that CI starts from. A results
+# database is a whole SQLite file (30 kB and more; the minimized set is over 10 MB), so that
+# target's saved corpus keeps its seeds and gains only the merged inputs under 20 kB.
+save_corpora() {
+  local t merged saved
+  for t in $targets; do
+    saved="$here/tests/fuzz/corpus/$t"
+    mkdir -p "$saved"
+    merged=$(mktemp -d "${TMPDIR:-/tmp}/fdibench-fuzz-merge-XXXXXX")
+    "$fuzz_bin/fuzz_$t" -merge=1 $(options_of "$t") "$merged" "$saved" "$work/corpus/$t" > "$work/logs/$t.merge.log" 2>&1 ||
+      { echo "run.sh: merging $t failed: see $work/logs/$t.merge.log" >&2; rm -rf "$merged"; return 1; }
+    if [[ "$t" == results_db ]]; then
+      find "$merged" -type f -size -20000c -exec cp {} "$saved/" \;
+    else
+      find "$saved" -type f -delete
+      cp "$merged"/* "$saved/" 2>/dev/null || true
+    fi
+    rm -rf "$merged"
+    echo "run.sh: $t: $(find "$saved" -type f | wc -l) inputs saved in tests/fuzz/corpus/$t"
+  done
+}
+
 # In a function, read whole before it runs: an edit of this file during a long run cannot reach it.
 main() {
+  if [[ $save -eq 1 ]]; then
+    save_corpora
+    return
+  fi
   if [[ $only_report -eq 0 ]]; then
     local running=0 t
     for t in $targets; do
