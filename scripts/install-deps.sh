@@ -20,7 +20,9 @@ packages=(
 )
 case "${1:-}" in
   "") ;;
-  fuzz) packages+=(clang-14 libfuzzer-14-dev) ;;
+  # libclang-rt-14-dev holds the sanitizer and fuzzer runtimes: clang-14 only recommends it, and
+  # recommends are not installed here.
+  fuzz) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;
   *) echo "install-deps: unknown component '$1' (expected: fuzz, or nothing)" >&2; exit 2 ;;
 esac
 
