@@ -8,16 +8,17 @@
 #
 # Each target runs until N executions (--runs, default 1000000) or S seconds (--seconds, default
 # no limit), whichever comes first, J targets at a time (default: the cores). With --seed, the
-# mutations are drawn from R: the same N executions on the same corpus then try the same inputs
-# (CI's run). A target's corpus grows in DIR/corpus/TARGET (default DIR: BUILD/fuzz-work, kept
-# between runs), started from the saved corpus tests/fuzz/corpus/TARGET and the repository's
-# seeds: the scenario files, the bad-file corpora (tests/data/bad*), the recorded flights' CSVs. A crash, a sanitizer report, an
-# uncaught exception, a leak, an input over 20 s (a hang) or over 2 GB is a finding: libFuzzer
-# stops that target and leaves the input in DIR/findings/. Exit 0 when no target found anything
-# (and each ran its N executions when no --seconds cut it short), 1 otherwise.
+# mutations are drawn from R (CI's run; libFuzzer's choices still depend a little on timing, so
+# two runs try nearly, not exactly, the same inputs). A target's corpus grows in
+# DIR/corpus/TARGET (default DIR: BUILD/fuzz-work, kept between runs), started from the saved
+# corpus tests/fuzz/corpus/TARGET and the repository's seeds: the scenario files, the bad-file
+# corpora (tests/data/bad*), the recorded flights' CSVs. A crash, a sanitizer report, an uncaught
+# exception, a leak, an input over 20 s (a hang) or over 2 GB is a finding: libFuzzer stops that
+# target and leaves the input in DIR/findings/. Exit 0 when no target found anything (and each
+# ran its N executions when no --seconds cut it short), 1 otherwise.
 set -euo pipefail
 
-usage() { sed -n '5,17p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '5,18p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 1 && "$1" != -h && "$1" != --help ]] || usage
 build=$(readlink -f "$1"); shift
 runs=1000000 seconds=0 seed="" targets="" only_report=0 save=0 jobs=$(nproc) work=""
